@@ -1,0 +1,72 @@
+#pragma once
+// The sizing tables of DESIGN.md section 4 as typed rows, and metrics.json.
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <vector>
+
+namespace fvp {
+
+struct CentroidRow {  // centroids.csv: frame,detection,x,y,z,points
+  int frame = 0;
+  int detection = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, metres, unregistered
+  int points = 0;
+};
+
+struct RegistrationRow {  // registration.csv: frame,dx,dy,dz
+  int frame = 0;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // camera frame, metres
+};
+
+struct AssociationRow {  // associations.csv: frame,detection,fruitlet
+  int frame = 0;
+  int detection = 0;
+  int fruitlet = -1;  // -1 = dropped
+};
+
+struct EllipseRow {  // ellipses.csv
+  int frame = 0;
+  int detection = 0;
+  double cx = 0, cy = 0;              // pixels
+  double major_px = 0, minor_px = 0;  // full axis lengths, pixels
+  double angle_deg = 0;
+  double disparity_px = 0;
+  double size_mm = 0;
+};
+
+struct SizeRow {  // sizes.csv: fruitlet,size_mm,views,frame,detection,x,y,z
+  int fruitlet = 0;
+  double size_mm = 0;
+  int views = 0;
+  int frame = 0;      // the view that set the size
+  int detection = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, metres, registered
+};
+
+struct Metrics {  // metrics.json
+  double mp = 0;      // % of ground-truth fruitlets matched
+  double mae_mm = 0;
+  double mape = 0;    // %
+  double r2 = 0;
+  int gt = 0;
+  int matched = 0;
+  int spurious = 0;
+};
+
+std::vector<CentroidRow> readCentroids(const std::filesystem::path& file);
+void writeCentroids(const std::filesystem::path& file, const std::vector<CentroidRow>& rows);
+std::vector<RegistrationRow> readRegistration(const std::filesystem::path& file);
+void writeRegistration(const std::filesystem::path& file, const std::vector<RegistrationRow>& rows);
+std::vector<AssociationRow> readAssociations(const std::filesystem::path& file);
+void writeAssociations(const std::filesystem::path& file, const std::vector<AssociationRow>& rows);
+std::vector<EllipseRow> readEllipses(const std::filesystem::path& file);
+void writeEllipses(const std::filesystem::path& file, const std::vector<EllipseRow>& rows);
+std::vector<SizeRow> readSizes(const std::filesystem::path& file);
+void writeSizes(const std::filesystem::path& file, const std::vector<SizeRow>& rows);
+
+Metrics readMetrics(const std::filesystem::path& file);
+void writeMetrics(const std::filesystem::path& file, const Metrics& metrics);
+
+}  // namespace fvp

@@ -1,0 +1,36 @@
+# The modules of DESIGN.md section 2, in dependency order (the package config
+# relies on that order). FIND lists the packages whose types appear in a
+# module's public headers: a consumer of the installed package needs those.
+fvp_add_module(core
+  PUBLIC Eigen3::Eigen yaml-cpp
+  FIND Eigen3 yaml-cpp)
+fvp_add_module(io
+  PUBLIC fvp::core opencv_core
+  PRIVATE yaml-cpp opencv_imgcodecs opencv_imgproc
+  FIND OpenCV)
+fvp_add_module(map
+  PUBLIC fvp::core octomap Threads::Threads
+  PRIVATE yaml-cpp
+  FIND octomap)
+fvp_add_module(robot
+  PUBLIC fvp::core octomap
+  PRIVATE urdfdom::urdfdom_model fcl ompl::ompl yaml-cpp Threads::Threads
+  FIND octomap)
+fvp_add_module(sizing
+  PUBLIC fvp::io
+  PRIVATE Ceres::ceres Boost::graph opencv_imgproc yaml-cpp
+  FIND OpenCV)
+fvp_add_module(perception
+  PUBLIC fvp::io opencv_imgproc opencv_calib3d
+  PRIVATE apriltag::apriltag yaml-cpp
+  FIND OpenCV)
+fvp_add_module(sim
+  PUBLIC fvp::io
+  PRIVATE embree apriltag::apriltag yaml-cpp opencv_imgproc Threads::Threads
+  FIND OpenCV)
+fvp_add_module(planning
+  PUBLIC fvp::map fvp::robot fvp::perception fvp::sim fvp::sizing
+  PRIVATE yaml-cpp Threads::Threads
+  FIND octomap OpenCV)
+# The umbrella: everything.
+fvp_add_module(fvp PUBLIC fvp::planning)
