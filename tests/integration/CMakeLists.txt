@@ -1,0 +1,14 @@
+# Tool-level tests: shell scripts run against the built tools.
+# fvp_add_script_test(<name>): tests/integration/<name>.sh with the build and
+# source folders as arguments.
+function(fvp_add_script_test name)
+  add_test(NAME integration.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.${name} PROPERTIES LABELS integration)
+endfunction()
+
+file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sh)
+foreach(script IN LISTS scripts)
+  get_filename_component(name ${script} NAME_WE)
+  fvp_add_script_test(${name})
+endforeach()
