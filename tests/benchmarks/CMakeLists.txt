@@ -1,15 +1,16 @@
 find_package(benchmark REQUIRED)
 
-# fvp_add_benchmark(<name> <module>): tests/benchmarks/<name>.cpp, built but
-# not run by ctest (run it by hand: build/tests/benchmarks/<name>).
+# fvp_add_benchmark(<name> <module>): tests/benchmarks/<name>.cpp becomes the
+# executable fvp_<name>, built by default but not run by ctest (run it by hand:
+# build/tests/benchmarks/fvp_<name>).
 function(fvp_add_benchmark name module)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   if(NOT EXISTS ${source})
     return()
   endif()
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE fvp::${module} benchmark::benchmark_main)
-  fvp_set_warnings(${name})
+  add_executable(fvp_${name} ${source})
+  target_link_libraries(fvp_${name} PRIVATE fvp::${module} benchmark::benchmark_main)
+  fvp_set_warnings(fvp_${name})
 endfunction()
 
 fvp_add_benchmark(bench_map map)
