@@ -1,0 +1,49 @@
+#pragma once
+// The point cloud of one frame in the world frame, with a per-point ROI label:
+// what the dual map integrates. Built from the frame's disparity, its
+// instance mask (ROI = any detection), its camera pose and the stereo camera.
+
+#include <fvp/core/pose.hpp>
+#include <fvp/core/stereo_camera.hpp>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace fvp {
+
+class CaptureFolder;
+
+struct CloudOptions {
+  /// Use every `stride`-th pixel in both directions (1 = all pixels). The
+  /// planner integrates many frames, so it subsamples; sizing does not.
+  int stride = 1;
+  /// Points farther than this from the camera centre are dropped (metres).
+  double max_range = 0.6;
+  /// A pixel whose depth differs from a valid 8-neighbour by more than
+  /// `discontinuity_abs + discontinuity_rel * depth` (metres) lies on a depth
+  /// edge, where stereo smears foreground into background ("flying pixels");
+  /// it is dropped. A negative `discontinuity_abs` keeps every pixel.
+  double discontinuity_abs = 0.004;
+  double discontinuity_rel = 0.02;
+};
+
+struct FrameCloud {
+  std::vector<Eigen::Vector3d> points;  // world frame, metres
+  std::vector<std::uint8_t> roi;        // 1 where the pixel is in a mask, else 0; one per point
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // camera centre, world frame
+};
+
+/// `disparity` is CV_32FC1 (invalid = 0 or NaN); `mask` is CV_16UC1 instance
+/// labels of the same size, or empty (then no point is ROI); `camera_pose` is
+/// left optical frame to world. Throws fvp::Error when sizes disagree.
+FrameCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
+                          const StereoCamera& camera, const CloudOptions& options = {});
+
+/// The same for frame `id` of a capture folder: its disparity, pose and (when
+/// present) mask.
+FrameCloud cloudFromFrame(const CaptureFolder& capture, int id, const CloudOptions& options = {});
+
+}  // namespace fvp
