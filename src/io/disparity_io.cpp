@@ -1,0 +1,89 @@
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
+#include <fvp/io/disparity_io.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <regex>
+
+namespace fvp {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExtension(const fs::path& file) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// NumPy .npy, version 1-3, little-endian float32, C order, 2-D.
+cv::Mat readNpy(const fs::path& file) {
+  const std::string bytes = readText(file);
+  if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) throw Error(file, "not a .npy file");
+  const int major = static_cast<unsigned char>(bytes[6]);
+  std::size_t header_len = 0, offset = 0;
+  if (major == 1) {
+    header_len = static_cast<unsigned char>(bytes[8]) | static_cast<unsigned char>(bytes[9]) << 8;
+    offset = 10;
+  } else {
+    if (bytes.size() < 12) throw Error(file, "truncated .npy header");
+    for (int i = 0; i < 4; ++i) header_len |= std::size_t(static_cast<unsigned char>(bytes[8 + i])) << (8 * i);
+    offset = 12;
+  }
+  if (bytes.size() < offset + header_len) throw Error(file, "truncated .npy header");
+  const std::string header = bytes.substr(offset, header_len);
+  if (header.find("'<f4'") == std::string::npos)
+    throw Error(file, ".npy disparity must be little-endian float32 ('<f4')");
+  if (header.find("'fortran_order': False") == std::string::npos)
+    throw Error(file, ".npy disparity must be in C order");
+  std::smatch shape;
+  if (!std::regex_search(header, shape, std::regex(R"('shape':\s*\(\s*(\d+)\s*,\s*(\d+)\s*,?\s*\))")))
+    throw Error(file, ".npy disparity must be a 2-D array");
+  const int rows = std::stoi(shape[1]), cols = std::stoi(shape[2]);
+  const std::size_t data_bytes = std::size_t(rows) * cols * sizeof(float);
+  if (bytes.size() < offset + header_len + data_bytes)
+    throw Error(file, "truncated .npy data: expected " + std::to_string(data_bytes) + " bytes");
+  cv::Mat disparity(rows, cols, CV_32FC1);
+  std::memcpy(disparity.data, bytes.data() + offset + header_len, data_bytes);
+  return disparity;
+}
+
+}  // namespace
+
+cv::Mat readDisparity(const fs::path& file) {
+  if (!fs::exists(file)) throw Error(file, "no such file");
+  const std::string ext = lowerExtension(file);
+  cv::Mat disparity;
+  if (ext == ".npy") {
+    disparity = readNpy(file);
+  } else {
+    const cv::Mat raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    if (raw.empty()) throw Error(file, "not a readable disparity image (corrupt or unknown format)");
+    if (raw.channels() != 1) throw Error(file, "disparity must have one channel");
+    if (ext == ".png") {
+      if (raw.depth() != CV_16U) throw Error(file, "PNG disparity must be 16-bit (disparity*256)");
+      raw.convertTo(disparity, CV_32F, 1.0 / 256.0);
+    } else {
+      if (raw.depth() != CV_32F) throw Error(file, "TIFF disparity must be 32-bit float");
+      disparity = raw;
+    }
+  }
+  // One convention in memory: invalid = 0.
+  disparity.forEach<float>([](float& d, const int*) {
+    if (!std::isfinite(d) || d < 0) d = 0;
+  });
+  return disparity;
+}
+
+void writeDisparity(const fs::path& file, const cv::Mat& disparity) {
+  if (disparity.type() != CV_32FC1) throw Error(file, "disparity to write must be 32-bit float");
+  writeAtomic(file, [&](const fs::path& tmp) {
+    if (!cv::imwrite(tmp.string(), disparity)) throw Error(file, "cannot write disparity TIFF");
+  });
+}
+
+}  // namespace fvp

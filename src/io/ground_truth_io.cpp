@@ -1,0 +1,53 @@
+#include <fvp/core/yaml.hpp>
+#include <fvp/io/ground_truth_io.hpp>
+
+namespace fvp {
+
+GroundTruth readGroundTruth(const std::filesystem::path& file) {
+  const YAML::Node root = loadYamlFile(file);
+  const YAML::Node fruitlets = requireKey(root, "fruitlets", file);
+  if (!fruitlets.IsSequence()) throw Error(file, "'fruitlets' must be a list");
+  GroundTruth truth;
+  for (const YAML::Node& node : fruitlets) {
+    FruitletTruth f;
+    f.id = required<int>(node, "id", file);
+    f.center = requireVector3(node, "center", file);
+    f.diameter_mm = required<double>(node, "diameter_mm", file);
+    f.color = optional<std::string>(node, "color", "", file);
+    truth.fruitlets.push_back(f);
+  }
+  if (root["tag"]) {
+    const YAML::Node node = root["tag"];
+    TagTruth tag;
+    tag.family = optional<std::string>(node, "family", tag.family, file);
+    tag.id = required<int>(node, "id", file);
+    tag.size_m = required<double>(node, "size_m", file);
+    tag.pose = poseFromYaml(node, file);
+    truth.tag = tag;
+  }
+  return truth;
+}
+
+void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& truth) {
+  YAML::Node root;
+  YAML::Node fruitlets(YAML::NodeType::Sequence);
+  for (const FruitletTruth& f : truth.fruitlets) {
+    YAML::Node node;
+    node["id"] = f.id;
+    node["center"] = vector3ToYaml(f.center);
+    node["diameter_mm"] = f.diameter_mm;
+    node["color"] = f.color;
+    fruitlets.push_back(node);
+  }
+  root["fruitlets"] = fruitlets;
+  if (truth.tag) {
+    YAML::Node node = poseToYaml(truth.tag->pose);
+    node["family"] = truth.tag->family;
+    node["id"] = truth.tag->id;
+    node["size_m"] = truth.tag->size_m;
+    root["tag"] = node;
+  }
+  writeYamlFile(file, root);
+}
+
+}  // namespace fvp
