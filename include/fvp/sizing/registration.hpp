@@ -1,0 +1,58 @@
+#pragma once
+// Robust global registration of per-frame fruitlet centroids (DESIGN.md
+// section 3 "Global registration", the paper's eq. 3). Each frame i gets one
+// translation offset t_i in its camera frame, so a centroid c (world) becomes
+// c + R_i t_i, with R_i the camera-to-world rotation. The offsets minimise
+//
+//     1/2 sum_{i<j} sum_k sum_l rho(|c_ik + R_i t_i - c_jl - R_j t_j|^2),
+//     rho(s) = s0^2 * atan(s / s0^2),
+//
+// with s0 the scale in metres (scipy's `loss="arctan", f_scale=s0`; Ceres's
+// ArctanLoss(s0^2)): pairs much closer than s0 count as least squares, pairs
+// much farther than s0 contribute a constant and so do not pull. Each offset
+// component is bounded to [-bound, bound]; the frame with most centroids is
+// held at zero. Solved with Ceres's bounded trust-region minimiser.
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace fvp {
+
+struct RegistrationFrame {
+  int frame = 0;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // camera to world
+  std::vector<Eigen::Vector3d> centroids;                  // world frame, metres
+};
+
+struct RegistrationOptions {
+  double bound = 0.01;   // |offset component| <= bound, metres
+  double scale = 0.007;  // s0 of rho, metres
+  int max_iterations = 200;
+  std::optional<int> fixed_frame;  // default: the frame with most centroids (lowest id on ties)
+};
+
+struct RegistrationResult {
+  std::vector<Eigen::Vector3d> offsets;  // per input frame, camera frame, metres
+  int fixed_frame = -1;                  // frame id held at zero (-1: no frames)
+  double initial_cost = 0;
+  double final_cost = 0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// The frame to hold fixed: most centroids, lowest id among ties; -1 if none.
+int defaultFixedFrame(const std::vector<RegistrationFrame>& frames);
+
+/// Solves for the offsets. Frames without centroids (or none at all) keep a
+/// zero offset. Throws fvp::Error for a non-positive bound/scale or an unknown
+/// fixed frame.
+RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
+                                  const RegistrationOptions& options = {});
+
+/// The objective above at the given offsets (one per frame).
+double registrationCost(const std::vector<RegistrationFrame>& frames,
+                        const std::vector<Eigen::Vector3d>& offsets, double scale);
+
+}  // namespace fvp
