@@ -1,0 +1,46 @@
+#pragma once
+// AprilTag detection (libapriltag) with the tag's pose in the camera and world
+// frames.
+//
+// Tag frame (DESIGN.md section 4): origin at the tag centre, z out of the
+// tag's printed face (towards a camera that sees it), x to the right of the
+// upright tag image and y up. libapriltag's estimate_tag_pose reports a frame
+// with y down and z into the face; the two differ by a half turn about x.
+
+#include <fvp/core/pose.hpp>
+#include <fvp/core/stereo_camera.hpp>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fvp {
+
+struct TagOptions {
+  std::string family = "tag36h11";  // tag36h11, tag25h9, tag16h5, tagStandard41h12
+  double size_m = 0.02795;          // black-border edge length
+  double decimate = 2.0;            // libapriltag quad_decimate
+  double sigma = 0.0;               // libapriltag quad_sigma (blur)
+  int threads = 1;
+  double min_decision_margin = 20.0;  // weaker detections are dropped
+};
+
+struct TagDetection {
+  int id = 0;
+  std::string family;
+  std::array<Eigen::Vector2d, 4> corners;  // pixels, libapriltag's order
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double decision_margin = 0;
+  double pose_error = 0;  // libapriltag's object-space reprojection error
+  Pose tag_in_camera = Pose::Identity();
+  Pose tag_in_world = Pose::Identity();
+};
+
+/// Every tag of `options.family` in a BGR or grey image, strongest first.
+std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,
+                                     const Pose& camera_pose, const TagOptions& options = {});
+
+}  // namespace fvp

@@ -1,0 +1,48 @@
+#pragma once
+// Fruitlet centroids: the mean of a detection's valid 3D points (world
+// frame), keeping only points inside the Attention Region when one is given.
+
+#include <fvp/core/attention_region.hpp>
+#include <fvp/core/pose.hpp>
+#include <fvp/core/stereo_camera.hpp>
+#include <fvp/io/tables.hpp>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace fvp {
+
+class CaptureFolder;
+
+struct CentroidOptions {
+  /// Depth-edge points are left out (see CloudOptions): their depth is a
+  /// stereo blend of the fruitlet and what lies behind it.
+  double discontinuity_abs = 0.004;
+  double discontinuity_rel = 0.02;
+  /// Points farther than this from the detection's median depth are left
+  /// out (metres; < 0 keeps all): background leaking into a mask.
+  double max_depth_deviation = 0.015;
+  int min_points = 1;  // a detection with fewer valid points has no centroid
+};
+
+struct DetectionCentroid {
+  int detection = 0;  // mask label
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame
+  int points = 0;  // 3D points averaged
+};
+
+/// One centroid per mask label with enough valid points, ascending label.
+std::vector<DetectionCentroid> detectionCentroids(
+    const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
+    const StereoCamera& camera, const std::optional<AttentionRegion>& attention = std::nullopt,
+    const CentroidOptions& options = {});
+
+/// The rows of centroids.csv for every frame of a capture folder with a mask,
+/// a disparity and a pose, using the folder's attention.yaml when present.
+std::vector<CentroidRow> captureCentroids(const CaptureFolder& capture,
+                                          const CentroidOptions& options = {});
+
+}  // namespace fvp

@@ -1,0 +1,38 @@
+#pragma once
+// Stereo disparity of a rectified pair with OpenCV's semi-global block
+// matching, with the reference parameters of DESIGN.md section 3.
+
+#include <opencv2/core.hpp>
+
+#include <string>
+
+namespace fvp {
+
+struct SgbmOptions {
+  enum class Mode { Sgbm, Hh, Sgbm3Way, Hh4 };
+  /// Smallest disparity searched. The field camera's disparity is about
+  /// 104.4/z px, so 320 disparities from 0 see depths >= 0.33 m; raise this
+  /// (or num_disparities, a multiple of 16) for closer views.
+  int min_disparity = 0;
+  int num_disparities = 320;
+  int block_size = 3;
+  /// Smoothness penalties; 0 means OpenCV's customary 8*3*b^2 and 32*3*b^2.
+  int p1 = 0;
+  int p2 = 0;
+  int uniqueness = 10;
+  int speckle_window = 100;
+  int speckle_range = 2;
+  int disp12_max_diff = 1;  // left-right check, pixels (< 0 disables)
+  int pre_filter_cap = 63;
+  Mode mode = Mode::Sgbm;
+};
+
+/// "sgbm", "hh", "3way", "hh4"; fvp::Error for another name.
+SgbmOptions::Mode sgbmModeFromName(const std::string& name);
+
+/// Disparity in pixels of the left image (CV_32FC1), 0 where invalid. Both
+/// images 8-bit, grey or BGR, of one size.
+cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right,
+                         const SgbmOptions& options = {});
+
+}  // namespace fvp

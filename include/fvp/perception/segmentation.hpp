@@ -1,0 +1,37 @@
+#pragma once
+// Fruitlet instance segmentation of simulated images (DESIGN.md section 3):
+// each pixel goes to the nearest palette colour in HSV when within a
+// threshold; the pixels of one colour are split into instances by DBSCAN on
+// their 3D points (fruitlets of one colour in different clusters are far
+// apart in space even when near in the image); small masks are dropped.
+
+#include <fvp/core/stereo_camera.hpp>
+
+#include <opencv2/core.hpp>
+
+namespace fvp {
+
+struct SegmentationOptions {
+  double hsv_threshold = 0.15;  // max hsvDistance to the nearest palette colour
+  double dbscan_eps = 0.01;     // metres
+  int dbscan_min_samples = 20;
+  int min_mask_pixels = 100;  // smaller instances are dropped
+  /// Points on depth edges (see CloudOptions) are not clustered: stereo
+  /// smears them between foreground and background, where they would form
+  /// spurious instances. They, and pixels without disparity, then take the
+  /// instance of the nearest clustered pixel of their colour region.
+  double discontinuity_abs = 0.004;
+  double discontinuity_rel = 0.02;
+};
+
+/// Per-pixel palette index (0..5) of a BGR image, 255 where no palette colour
+/// is within the threshold. CV_8UC1.
+cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold);
+
+/// Instance labels (CV_16UC1, 0 = background, 1..k) of a BGR left image with
+/// its disparity (CV_32FC1, invalid = 0). Labels are numbered by palette
+/// colour, then by cluster order, consecutively.
+cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const StereoCamera& camera,
+                         const SegmentationOptions& options = {});
+
+}  // namespace fvp
