@@ -1,0 +1,48 @@
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
+
+#include <gtest/gtest.h>
+
+namespace fvp {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fvp_core_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(AtomicWrite, CreatesFoldersAndReplacesContents) {
+  const fs::path file = scratch("replace") / "a" / "b.txt";
+  writeTextAtomic(file, "one");
+  writeTextAtomic(file, "two");
+  EXPECT_EQ(readText(file), "two");
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator{}), 1);
+}
+
+TEST(AtomicWrite, FailedWriteLeavesTheOldFileAndNoTemporary) {
+  const fs::path file = scratch("fail") / "out.txt";
+  writeTextAtomic(file, "kept");
+  EXPECT_THROW(writeAtomic(file,
+                           [](const fs::path& tmp) {
+                             writeTextAtomic(tmp, "half");
+                             throw Error(tmp, "interrupted");
+                           }),
+               Error);
+  EXPECT_EQ(readText(file), "kept");
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator{}), 1);
+}
+
+TEST(AtomicWrite, MissingFileIsNamed) {
+  try {
+    readText("/nonexistent/fvp/file.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.path(), "/nonexistent/fvp/file.yaml");
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace fvp
