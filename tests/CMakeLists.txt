@@ -19,7 +19,7 @@ function(fvp_add_module_tests module)
 endfunction()
 
 fvp_add_module_tests(core)
-fvp_add_module_tests(io)
+fvp_add_module_tests(io opencv_imgcodecs)
 fvp_add_module_tests(map)
 fvp_add_module_tests(robot)
 fvp_add_module_tests(sizing)
