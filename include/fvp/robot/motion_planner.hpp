@@ -1,0 +1,75 @@
+#pragma once
+// Joint-space motion planning with OMPL (RRTConnect by default) under FCL
+// state validity, then path simplification and time parameterisation under the
+// joint velocity and acceleration limits. A failure is a status with a reason,
+// not an exception.
+
+#include <fvp/core/pose.hpp>
+#include <fvp/robot/collision_checker.hpp>
+#include <fvp/robot/inverse_kinematics.hpp>
+#include <fvp/robot/joints.hpp>
+#include <fvp/robot/robot_model.hpp>
+#include <fvp/robot/trajectory.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace fvp {
+
+struct PlanOptions {
+  /// OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, BKPIECE1, LBKPIECE1, EST, SBL.
+  std::string planner = "RRTConnect";
+  double time_limit = 1.0;        // seconds of planning before giving up
+  double check_resolution = 0.01; // largest joint step (rad, or m for the slider) between checked states
+  bool simplify = true;
+  double simplify_time = 0.2;     // seconds for shortcutting (only if simplify)
+  std::uint64_t seed = 0;         // the planner's state sampling is drawn from fvp::Rng(seed)
+  IkOptions ik;                   // for planToPose
+};
+
+enum class PlanStatus {
+  kOk,
+  kStartInvalid,     // start outside the joint limits or in collision
+  kGoalInvalid,      // joint goal outside the limits
+  kGoalUnreachable,  // no IK solution for the pose
+  kGoalInCollision,  // joint goal, or every IK solution, in collision
+  kNoPath,           // no path within the time limit
+};
+const char* toString(PlanStatus status);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string reason;            // one line, empty when ok
+  Trajectory trajectory;         // empty unless ok
+  JointVector goal = JointVector::Zero();
+  double planning_seconds = 0.0; // wall time spent, IK included
+  bool ok() const { return status == PlanStatus::kOk; }
+  /// Execution time of the trajectory, seconds (0 unless ok).
+  double duration() const { return trajectory.duration(); }
+};
+
+class MotionPlanner {
+ public:
+  /// Copies `checker` (with its environment); keeps a reference to its model.
+  explicit MotionPlanner(const CollisionChecker& checker);
+
+  /// The checker in use, e.g. to give it a new environment between plans.
+  CollisionChecker& checker() { return checker_; }
+  const CollisionChecker& checker() const { return checker_; }
+
+  PlanResult plan(const JointVector& start, const JointVector& goal,
+                  const PlanOptions& options = {}) const;
+  /// IK (slider search, nearest collision-free solution) then plan.
+  PlanResult planToPose(const JointVector& start, const Pose& camera_goal,
+                        const PlanOptions& options = {}) const;
+
+  /// True when every state along the straight segments of `path`, at steps of
+  /// at most `resolution` per joint, is within limits and collision-free.
+  bool pathValid(const std::vector<JointVector>& path, double resolution) const;
+
+ private:
+  CollisionChecker checker_;
+  InverseKinematics ik_;
+};
+
+}  // namespace fvp
