@@ -7,10 +7,10 @@ namespace fvp {
 
 Pose makePose(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation,
               const std::string& what) {
-  if (!translation.allFinite()) throw Error(what + ": translation is not finite");
-  if (!rotation.coeffs().allFinite()) throw Error(what + ": quaternion is not finite");
+  if (!translation.allFinite()) throw Error(what, "translation is not finite");
+  if (!rotation.coeffs().allFinite()) throw Error(what, "quaternion is not finite");
   const double norm = rotation.norm();
-  if (norm < 1e-9) throw Error(what + ": quaternion has zero norm");
+  if (norm < 1e-9) throw Error(what, "quaternion has zero norm");
   Pose pose = Pose::Identity();
   pose.linear() = rotation.normalized().toRotationMatrix();
   pose.translation() = translation;
