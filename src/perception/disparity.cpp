@@ -1,0 +1,67 @@
+#include <fvp/core/error.hpp>
+#include <fvp/perception/disparity.hpp>
+
+#include <opencv2/calib3d.hpp>
+
+namespace fvp {
+
+SgbmOptions::Mode sgbmModeFromName(const std::string& name) {
+  if (name == "sgbm") return SgbmOptions::Mode::Sgbm;
+  if (name == "hh") return SgbmOptions::Mode::Hh;
+  if (name == "3way") return SgbmOptions::Mode::Sgbm3Way;
+  if (name == "hh4") return SgbmOptions::Mode::Hh4;
+  throw Error("unknown SGBM mode '" + name + "' (sgbm, hh, 3way, hh4)");
+}
+
+namespace {
+
+int openCvMode(SgbmOptions::Mode mode) {
+  switch (mode) {
+    case SgbmOptions::Mode::Hh:
+      return cv::StereoSGBM::MODE_HH;
+    case SgbmOptions::Mode::Sgbm3Way:
+      return cv::StereoSGBM::MODE_SGBM_3WAY;
+    case SgbmOptions::Mode::Hh4:
+      return cv::StereoSGBM::MODE_HH4;
+    case SgbmOptions::Mode::Sgbm:
+      break;
+  }
+  return cv::StereoSGBM::MODE_SGBM;
+}
+
+void checkOptions(const SgbmOptions& o) {
+  if (o.num_disparities <= 0 || o.num_disparities % 16 != 0)
+    throw Error("SGBM: the number of disparities must be a positive multiple of 16");
+  if (o.block_size < 1 || o.block_size % 2 == 0)
+    throw Error("SGBM: the block size must be odd and positive");
+  if (o.p1 < 0 || o.p2 < 0 || (o.p1 > 0 && o.p2 > 0 && o.p2 <= o.p1))
+    throw Error("SGBM: penalties must satisfy 0 < P1 < P2");
+}
+
+}  // namespace
+
+cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOptions& options) {
+  checkOptions(options);
+  if (left.empty() || left.size() != right.size() || left.type() != right.type() ||
+      left.depth() != CV_8U || (left.channels() != 1 && left.channels() != 3))
+    throw Error("SGBM: the images must be 8-bit grey or BGR pairs of one size");
+  // OpenCV's customary penalties: 8 and 32 per channel per block pixel.
+  const int area = options.block_size * options.block_size * left.channels();
+  const int p1 = options.p1 > 0 ? options.p1 : 8 * area;
+  const int p2 = options.p2 > 0 ? options.p2 : 32 * area;
+  const cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(
+      options.min_disparity, options.num_disparities, options.block_size, p1, p2,
+      options.disp12_max_diff, options.pre_filter_cap, options.uniqueness,
+      options.speckle_window, options.speckle_range, openCvMode(options.mode));
+  cv::Mat fixed_point;  // CV_16S, disparity * 16; invalid = (min_disparity - 1) * 16
+  sgbm->compute(left, right, fixed_point);
+  cv::Mat disparity;
+  fixed_point.convertTo(disparity, CV_32F, 1.0 / 16.0);
+  // Invalid and non-positive disparities become 0.
+  const double floor = std::max(options.min_disparity, 0);
+  disparity.setTo(0.0f, disparity < floor);
+  disparity.setTo(0.0f, disparity <= 0.0f);
+  return disparity;
+}
+
+}  // namespace fvp

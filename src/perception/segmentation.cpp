@@ -1,0 +1,143 @@
+#include <fvp/core/error.hpp>
+#include <fvp/perception/dbscan.hpp>
+#include <fvp/perception/palette.hpp>
+#include <fvp/perception/segmentation.hpp>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <vector>
+
+#include "depth_edges.hpp"
+
+namespace fvp {
+namespace {
+
+constexpr std::uint8_t kNoColor = 255;
+constexpr int kUnlabelled = -1;
+
+struct Pixel {
+  int u, v;
+};
+
+// DBSCAN over the 3D points of one colour's pixels; writes instance ids
+// (starting at `next_id`) into `instances` and returns the next free id.
+int clusterColor(const std::vector<Pixel>& pixels, const cv::Mat& disparity,
+                 const StereoCamera& camera, const SegmentationOptions& options, int next_id,
+                 cv::Mat& instances) {
+  const double focal_baseline = camera.fx() * camera.baseline();
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Pixel> clustered;
+  for (const Pixel& px : pixels) {
+    const float d = disparity.at<float>(px.v, px.u);
+    if (!detail::validDisparity(d)) continue;
+    const double depth = focal_baseline / d;
+    if (detail::onDepthEdge(disparity, px.u, px.v, depth, focal_baseline,
+                            options.discontinuity_abs, options.discontinuity_rel))
+      continue;
+    points.push_back(camera.unproject(px.u, px.v, depth));
+    clustered.push_back(px);
+  }
+  const std::vector<int> labels = dbscan(points, options.dbscan_eps, options.dbscan_min_samples);
+  int clusters = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] == kDbscanNoise) continue;
+    instances.at<int>(clustered[i].v, clustered[i].u) = next_id + labels[i];
+    clusters = std::max(clusters, labels[i] + 1);
+  }
+  return next_id + clusters;
+}
+
+// Pixels of a colour region without an instance (no disparity, depth edge,
+// DBSCAN noise) take the instance of the nearest labelled pixel of the same
+// colour, nearest along paths inside the region (breadth-first growth).
+void growInstances(const cv::Mat& colors, cv::Mat& instances) {
+  std::deque<Pixel> queue;
+  for (int v = 0; v < instances.rows; ++v)
+    for (int u = 0; u < instances.cols; ++u)
+      if (instances.at<int>(v, u) != kUnlabelled) queue.push_back({u, v});
+  constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+  while (!queue.empty()) {
+    const Pixel px = queue.front();
+    queue.pop_front();
+    const int id = instances.at<int>(px.v, px.u);
+    const std::uint8_t color = colors.at<std::uint8_t>(px.v, px.u);
+    for (const Pixel& step : kSteps) {
+      const int u = px.u + step.u, v = px.v + step.v;
+      if (u < 0 || v < 0 || u >= instances.cols || v >= instances.rows) continue;
+      if (instances.at<int>(v, u) != kUnlabelled || colors.at<std::uint8_t>(v, u) != color)
+        continue;
+      instances.at<int>(v, u) = id;
+      queue.push_back({u, v});
+    }
+  }
+}
+
+// Final CV_16UC1 labels: instances of at least `min_pixels`, renumbered 1..k
+// in id order.
+cv::Mat relabel(const cv::Mat& instances, int ids, int min_pixels) {
+  std::vector<int> area(ids, 0);
+  for (int v = 0; v < instances.rows; ++v)
+    for (int u = 0; u < instances.cols; ++u)
+      if (const int id = instances.at<int>(v, u); id >= 0) ++area[id];
+  std::vector<int> label(ids, 0);
+  int next = 0;
+  for (int id = 0; id < ids; ++id)
+    if (area[id] >= min_pixels) label[id] = ++next;
+  if (next > 65535) throw Error("segmentation: more than 65535 instances");
+  cv::Mat mask(instances.size(), CV_16UC1, cv::Scalar(0));
+  for (int v = 0; v < instances.rows; ++v)
+    for (int u = 0; u < instances.cols; ++u)
+      if (const int id = instances.at<int>(v, u); id >= 0)
+        mask.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(label[id]);
+  return mask;
+}
+
+}  // namespace
+
+cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold) {
+  if (bgr.type() != CV_8UC3) throw Error("segmentation: image must be 8-bit BGR");
+  const auto& palette = fruitletPalette();
+  std::array<Hsv, 6> reference;
+  for (std::size_t i = 0; i < palette.size(); ++i)
+    reference[i] = rgbToHsv(palette[i].r, palette[i].g, palette[i].b);
+  cv::Mat colors(bgr.size(), CV_8UC1, cv::Scalar(kNoColor));
+  for (int v = 0; v < bgr.rows; ++v) {
+    const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(v);
+    std::uint8_t* out = colors.ptr<std::uint8_t>(v);
+    for (int u = 0; u < bgr.cols; ++u) {
+      const Hsv hsv = rgbToHsv(row[u][2], row[u][1], row[u][0]);
+      double best = hsv_threshold;
+      for (std::size_t i = 0; i < reference.size(); ++i) {
+        const double d = hsvDistance(hsv, reference[i]);
+        if (d <= best) {
+          best = d;
+          out[u] = static_cast<std::uint8_t>(i);
+        }
+      }
+    }
+  }
+  return colors;
+}
+
+cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const StereoCamera& camera,
+                         const SegmentationOptions& options) {
+  if (disparity.type() != CV_32FC1 || disparity.size() != bgr.size())
+    throw Error("segmentation: disparity must be CV_32FC1 of the image's size");
+  const cv::Mat colors = classifyPalette(bgr, options.hsv_threshold);
+  std::array<std::vector<Pixel>, 6> pixels;
+  for (int v = 0; v < colors.rows; ++v)
+    for (int u = 0; u < colors.cols; ++u)
+      if (const std::uint8_t c = colors.at<std::uint8_t>(v, u); c != kNoColor)
+        pixels[c].push_back({u, v});
+
+  cv::Mat instances(bgr.size(), CV_32SC1, cv::Scalar(kUnlabelled));
+  int ids = 0;
+  for (const auto& color_pixels : pixels)
+    ids = clusterColor(color_pixels, disparity, camera, options, ids, instances);
+  growInstances(colors, instances);
+  return relabel(instances, ids, options.min_mask_pixels);
+}
+
+}  // namespace fvp
