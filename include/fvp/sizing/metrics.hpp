@@ -37,8 +37,9 @@ struct Evaluation {
 Evaluation evaluateSizes(const std::vector<SizeRow>& sizes, const GroundTruth& truth,
                          const MatchOptions& options = {});
 
-/// Metrics of one evaluation. With no matches MAE/MAPE are 0; R^2 is NaN with
-/// fewer than two matches or no spread in the true sizes.
+/// Metrics of one evaluation. Undefined metrics are NaN (metrics.json: null):
+/// MP with no ground truth, MAE/MAPE with no match, R^2 with fewer than two
+/// matches or no spread in the true sizes.
 Metrics metricsOf(const Evaluation& evaluation);
 
 /// The evaluations pooled as one (Table I pools its trials this way): every
@@ -49,11 +50,11 @@ inline Metrics pooledMetrics(const std::vector<Evaluation>& evaluations) {
 }
 
 /// Least-squares line predicted = intercept + slope * true over the matches;
-/// {0, 0} with fewer than two matches or no spread.
+/// all NaN with fewer than two matches or no spread in the true sizes.
 struct LineFit {
   double intercept = 0;
   double slope = 0;
-  double r2 = 0;  // NaN when undefined
+  double r2 = 0;
 };
 LineFit fitSizeLine(const std::vector<SizeMatch>& matches);
 

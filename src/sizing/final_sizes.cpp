@@ -1,0 +1,66 @@
+#include <fvp/sizing/final_sizes.hpp>
+
+#include <fvp/core/error.hpp>
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace fvp {
+
+namespace {
+
+struct FruitletViews {
+  Eigen::Vector3d position_sum = Eigen::Vector3d::Zero();
+  int associated = 0;
+  std::vector<const EllipseRow*> sized;
+};
+
+const EllipseRow* chosenView(std::vector<const EllipseRow*> views, SizeAggregate aggregate) {
+  // Sorted by size, then by (frame, detection) so that ties are deterministic.
+  std::sort(views.begin(), views.end(), [](const EllipseRow* a, const EllipseRow* b) {
+    if (a->size_mm != b->size_mm) return a->size_mm < b->size_mm;
+    return std::make_pair(a->frame, a->detection) < std::make_pair(b->frame, b->detection);
+  });
+  return aggregate == SizeAggregate::Largest ? views.back() : views[views.size() / 2];
+}
+
+}  // namespace
+
+std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
+                                const std::vector<Eigen::Vector3d>& positions,
+                                const std::vector<EllipseRow>& ellipses,
+                                SizeAggregate aggregate) {
+  if (positions.size() != associations.size())
+    throw Error("sizes: one position per association row expected");
+  std::map<std::pair<int, int>, const EllipseRow*> ellipse_of;
+  for (const EllipseRow& e : ellipses) ellipse_of[{e.frame, e.detection}] = &e;
+
+  std::map<int, FruitletViews> fruitlets;
+  for (std::size_t i = 0; i < associations.size(); ++i) {
+    const AssociationRow& a = associations[i];
+    if (a.fruitlet < 0) continue;
+    FruitletViews& views = fruitlets[a.fruitlet];
+    views.position_sum += positions[i];
+    ++views.associated;
+    const auto it = ellipse_of.find({a.frame, a.detection});
+    if (it != ellipse_of.end()) views.sized.push_back(it->second);
+  }
+
+  std::vector<SizeRow> sizes;
+  for (const auto& [fruitlet, views] : fruitlets) {
+    if (views.sized.empty()) continue;
+    const EllipseRow* view = chosenView(views.sized, aggregate);
+    SizeRow row;
+    row.fruitlet = fruitlet;
+    row.size_mm = view->size_mm;
+    row.views = static_cast<int>(views.sized.size());
+    row.frame = view->frame;
+    row.detection = view->detection;
+    row.position = views.position_sum / views.associated;
+    sizes.push_back(row);
+  }
+  return sizes;
+}
+
+}  // namespace fvp

@@ -1,0 +1,189 @@
+#include <fvp/sizing/registration.hpp>
+
+#include <fvp/core/error.hpp>
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+namespace fvp {
+
+namespace {
+
+// Ceres stores Jacobians row-major.
+using RowMajor3Map = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+
+// r = (c_a + R_a t_a) - (c_b + R_b t_b); the Jacobians are R_a and -R_b.
+class PairResidual final : public ceres::SizedCostFunction<3, 3, 3> {
+ public:
+  PairResidual(const Eigen::Vector3d& a, const Eigen::Matrix3d& rotation_a,
+               const Eigen::Vector3d& b, const Eigen::Matrix3d& rotation_b)
+      : a_(a), b_(b), rotation_a_(rotation_a), rotation_b_(rotation_b) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Eigen::Map<const Eigen::Vector3d> t_a(parameters[0]);
+    const Eigen::Map<const Eigen::Vector3d> t_b(parameters[1]);
+    Eigen::Map<Eigen::Vector3d> r(residuals);
+    r = (a_ + rotation_a_ * t_a) - (b_ + rotation_b_ * t_b);
+    if (jacobians) {
+      if (jacobians[0]) RowMajor3Map{jacobians[0]} = rotation_a_;
+      if (jacobians[1]) RowMajor3Map{jacobians[1]} = -rotation_b_;
+    }
+    return true;
+  }
+
+ private:
+  Eigen::Vector3d a_, b_;
+  Eigen::Matrix3d rotation_a_, rotation_b_;
+};
+
+// The same pair when frame b is the fixed one (its offset is zero): one
+// parameter block keeps Ceres from holding an offset it must not move.
+class FixedPairResidual final : public ceres::SizedCostFunction<3, 3> {
+ public:
+  FixedPairResidual(const Eigen::Vector3d& a, const Eigen::Matrix3d& rotation_a,
+                    const Eigen::Vector3d& b)
+      : a_(a), b_(b), rotation_a_(rotation_a) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Eigen::Map<const Eigen::Vector3d> t_a(parameters[0]);
+    Eigen::Map<Eigen::Vector3d> r(residuals);
+    r = a_ + rotation_a_ * t_a - b_;
+    if (jacobians && jacobians[0]) RowMajor3Map{jacobians[0]} = rotation_a_;
+    return true;
+  }
+
+ private:
+  Eigen::Vector3d a_, b_;
+  Eigen::Matrix3d rotation_a_;
+};
+
+void checkOptions(const RegistrationOptions& options) {
+  if (!(options.bound > 0)) throw Error("registration: bound must be > 0");
+  if (!(options.scale > 0)) throw Error("registration: scale must be > 0");
+  if (options.max_iterations < 1) throw Error("registration: max_iterations must be >= 1");
+}
+
+int fixedIndex(const std::vector<RegistrationFrame>& frames, const RegistrationOptions& options) {
+  const int fixed_frame = options.fixed_frame ? *options.fixed_frame : defaultFixedFrame(frames);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].frame == fixed_frame) return static_cast<int>(i);
+  if (options.fixed_frame)
+    throw Error("registration: fixed frame " + std::to_string(fixed_frame) + " is not an input frame");
+  return -1;
+}
+
+void addFramePair(ceres::Problem& problem, ceres::LossFunction* loss,
+                  const RegistrationFrame& a, double* t_a, const RegistrationFrame& b,
+                  double* t_b, bool b_fixed) {
+  for (const Eigen::Vector3d& c_a : a.centroids) {
+    for (const Eigen::Vector3d& c_b : b.centroids) {
+      if (b_fixed)
+        problem.AddResidualBlock(new FixedPairResidual(c_a, a.rotation, c_b), loss, t_a);
+      else
+        problem.AddResidualBlock(new PairResidual(c_a, a.rotation, c_b, b.rotation), loss, t_a,
+                                 t_b);
+    }
+  }
+}
+
+ceres::Solver::Options solverOptions(const RegistrationOptions& options, int parameters) {
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;  // the only Ceres minimiser with bounds
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = parameters <= 150 ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = 1e-12;
+  solver.gradient_tolerance = 1e-14;
+  solver.parameter_tolerance = 1e-12;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  return solver;
+}
+
+}  // namespace
+
+int defaultFixedFrame(const std::vector<RegistrationFrame>& frames) {
+  int best = -1;
+  std::size_t most = 0;
+  for (const RegistrationFrame& f : frames) {
+    const bool more = f.centroids.size() > most;
+    const bool tie_lower = f.centroids.size() == most && most > 0 && f.frame < best;
+    if (more || tie_lower) {
+      best = f.frame;
+      most = f.centroids.size();
+    }
+  }
+  return best;
+}
+
+RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
+                                  const RegistrationOptions& options) {
+  checkOptions(options);
+  RegistrationResult result;
+  result.offsets.assign(frames.size(), Eigen::Vector3d::Zero());
+  const int fixed = fixedIndex(frames, options);
+  if (fixed < 0) return result;
+  result.fixed_frame = frames[fixed].frame;
+
+  // Ceres's ArctanLoss(a) is rho(s) = a atan(s / a) on the squared norm s, so
+  // a = scale^2 puts the scale on the distance (scipy's f_scale).
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::ArctanLoss loss(options.scale * options.scale);
+
+  std::vector<Eigen::Vector3d>& t = result.offsets;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    for (std::size_t j = i + 1; j < frames.size(); ++j) {
+      if (static_cast<int>(i) == fixed)
+        addFramePair(problem, &loss, frames[j], t[j].data(), frames[i], t[i].data(), true);
+      else
+        addFramePair(problem, &loss, frames[i], t[i].data(), frames[j], t[j].data(),
+                     static_cast<int>(j) == fixed);
+    }
+  }
+  int parameters = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (static_cast<int>(i) == fixed || !problem.HasParameterBlock(t[i].data())) continue;
+    parameters += 3;
+    for (int k = 0; k < 3; ++k) {
+      problem.SetParameterLowerBound(t[i].data(), k, -options.bound);
+      problem.SetParameterUpperBound(t[i].data(), k, options.bound);
+    }
+  }
+  if (parameters == 0) return result;
+
+  ceres::Solver::Summary summary;
+  ceres::Solve(solverOptions(options, parameters), &problem, &summary);
+  if (summary.termination_type == ceres::FAILURE)
+    throw Error("registration: Ceres failed: " + summary.message);
+  result.initial_cost = summary.initial_cost;
+  result.final_cost = summary.final_cost;
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  return result;
+}
+
+double registrationCost(const std::vector<RegistrationFrame>& frames,
+                        const std::vector<Eigen::Vector3d>& offsets, double scale) {
+  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  const double a = scale * scale;
+  double cost = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    for (std::size_t j = i + 1; j < frames.size(); ++j) {
+      const Eigen::Vector3d shift_i = frames[i].rotation * offsets[i];
+      const Eigen::Vector3d shift_j = frames[j].rotation * offsets[j];
+      for (const Eigen::Vector3d& c_i : frames[i].centroids)
+        for (const Eigen::Vector3d& c_j : frames[j].centroids)
+          cost += a * std::atan(((c_i + shift_i) - (c_j + shift_j)).squaredNorm() / a);
+    }
+  }
+  return 0.5 * cost;
+}
+
+}  // namespace fvp
