@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 
 namespace fvp {
@@ -57,8 +58,10 @@ TagDetection toDetection(apriltag_detection_t* det, const StereoCamera& camera,
   out.pose_error = estimate_tag_pose(&info, &pose);
   out.tag_in_camera = fromApriltagFrame(pose);
   out.tag_in_world = camera_pose * out.tag_in_camera;
-  matd_destroy(pose.R);
-  matd_destroy(pose.t);
+  // libapriltag 3.3 does not export matd_destroy; it is free() of the
+  // calloc'd matrix, so free them directly.
+  std::free(pose.R);
+  std::free(pose.t);
   return out;
 }
 

@@ -1,0 +1,70 @@
+// fvp-disparity: SGBM disparity maps from the rectified stereo pairs of
+// capture folders (DESIGN.md section 3), written to disparities/NNNNNN.tiff.
+#include "cli.hpp"
+
+#include <fvp/core/error.hpp>
+#include <fvp/io/capture_folder.hpp>
+#include <fvp/perception/disparity.hpp>
+
+#include <iostream>
+
+namespace {
+
+fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args) {
+  fvp::SgbmOptions o;
+  o.min_disparity = static_cast<int>(args.integer("min-disparity"));
+  o.num_disparities = static_cast<int>(args.integer("num-disparities"));
+  o.block_size = static_cast<int>(args.integer("block-size"));
+  o.p1 = static_cast<int>(args.integer("p1"));
+  o.p2 = static_cast<int>(args.integer("p2"));
+  o.uniqueness = static_cast<int>(args.integer("uniqueness"));
+  o.speckle_window = static_cast<int>(args.integer("speckle-window"));
+  o.speckle_range = static_cast<int>(args.integer("speckle-range"));
+  o.disp12_max_diff = static_cast<int>(args.integer("disp12-max-diff"));
+  o.mode = fvp::sgbmModeFromName(args.get("mode"));
+  return o;
+}
+
+void process(const std::filesystem::path& root, const fvp::SgbmOptions& options,
+             bool missing_only) {
+  const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
+  const auto frames = capture.frames(fvp::Stream::LeftImage);
+  if (frames.empty()) throw fvp::Error(root, "no left images");
+  int written = 0;
+  for (const fvp::FrameId id : frames) {
+    if (missing_only && capture.has(fvp::Stream::Disparity, id)) continue;
+    if (!capture.has(fvp::Stream::RightImage, id))
+      throw fvp::Error(capture.path(fvp::Stream::RightImage, id), "no such file");
+    capture.writeDisparity(
+        id, fvp::computeDisparity(capture.leftImage(id), capture.rightImage(id), options));
+    ++written;
+  }
+  std::cerr << root.string() << ": " << written << " disparity maps\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-disparity", [&] {
+    fvp::cli::Args args("fvp-disparity", "CAPTURE... [options]",
+                        "Computes disparities/NNNNNN.tiff (32-bit float pixels, 0 = invalid) from\n"
+                        "images/left and images/right with OpenCV StereoSGBM.");
+    args.positionals("CAPTURE", 1, -1, "capture folders")
+        .option("min-disparity", "0", "smallest disparity searched (pixels)")
+        .option("num-disparities", "320", "disparity range, a multiple of 16")
+        .option("block-size", "3", "matched block size (odd)")
+        .option("p1", "0", "SGBM penalty P1 (0 = 8*channels*block^2)")
+        .option("p2", "0", "SGBM penalty P2 (0 = 32*channels*block^2)")
+        .option("uniqueness", "10", "uniqueness ratio (%)")
+        .option("speckle-window", "100", "speckle filter window (pixels, 0 = off)")
+        .option("speckle-range", "2", "speckle filter disparity range")
+        .option("disp12-max-diff", "1", "left-right consistency tolerance (pixels, -1 = off)")
+        .option("mode", "sgbm", "sgbm, hh, 3way or hh4")
+        .flag("missing-only", "skip frames that already have a disparity map");
+    args.parse(argc, argv);
+    const fvp::SgbmOptions options = sgbmOptions(args);
+    const bool missing_only = args.has("missing-only");
+    return fvp::cli::forEachFolder("fvp-disparity", args.positional(),
+                                   [&](const auto& root) { process(root, options, missing_only); });
+  });
+}

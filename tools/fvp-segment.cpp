@@ -1,0 +1,82 @@
+// fvp-segment: fruitlet instance masks of simulated images (nearest palette
+// colour in HSV, DBSCAN on 3D points), written to masks/NNNNNN.png; with
+// --centroids also centroids.csv from the masks.
+#include "cli.hpp"
+
+#include <fvp/core/error.hpp>
+#include <fvp/io/capture_folder.hpp>
+#include <fvp/io/tables.hpp>
+#include <fvp/perception/centroids.hpp>
+#include <fvp/perception/segmentation.hpp>
+
+#include <iostream>
+
+namespace {
+
+struct Settings {
+  fvp::SegmentationOptions segmentation;
+  bool segment = true;
+  bool centroids = false;
+};
+
+void segmentFolder(const fvp::CaptureFolder& capture, const fvp::SegmentationOptions& options) {
+  const auto frames = capture.frames(fvp::Stream::LeftImage);
+  if (frames.empty()) throw fvp::Error(capture.root(), "no left images");
+  std::size_t detections = 0;
+  for (const fvp::FrameId id : frames) {
+    if (!capture.has(fvp::Stream::Disparity, id))
+      throw fvp::Error(capture.path(fvp::Stream::Disparity, id),
+                       "no such file (run fvp-disparity first)");
+    const cv::Mat mask = fvp::segmentFruitlets(capture.leftImage(id), capture.disparity(id),
+                                               capture.camera(), options);
+    double max_label = 0;
+    cv::minMaxLoc(mask, nullptr, &max_label);
+    detections += static_cast<std::size_t>(max_label);
+    capture.writeMask(id, mask);
+  }
+  std::cerr << capture.root().string() << ": " << frames.size() << " masks, " << detections
+            << " detections\n";
+}
+
+void process(const std::filesystem::path& root, const Settings& settings) {
+  const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
+  if (settings.segment) segmentFolder(capture, settings.segmentation);
+  if (settings.centroids) {
+    const auto rows = fvp::captureCentroids(capture);
+    fvp::writeCentroids(capture.file("centroids.csv"), rows);
+    std::cerr << root.string() << ": " << rows.size() << " centroids\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-segment", [&] {
+    fvp::cli::Args args(
+        "fvp-segment", "CAPTURE... [options]",
+        "Segments fruitlets in images/left (simulation: each fruitlet of a cluster has one of six\n"
+        "palette colours) into masks/NNNNNN.png (16-bit labels, 0 = background). Pixels go to the\n"
+        "nearest palette colour in HSV within the threshold; one colour's pixels are split into\n"
+        "instances by DBSCAN on their 3D points (needs disparities/); small masks are dropped.\n"
+        "With --centroids, also writes centroids.csv: the mean 3D point of each mask (inside\n"
+        "attention.yaml's sphere when present). On real data put the detector's masks in masks/\n"
+        "and run with --centroids-only.");
+    args.positionals("CAPTURE", 1, -1, "capture folders")
+        .option("hsv-threshold", "0.15", "max HSV distance to a palette colour")
+        .option("eps", "0.01", "DBSCAN neighbourhood radius (metres)")
+        .option("min-samples", "20", "DBSCAN core point threshold")
+        .option("min-pixels", "100", "smallest mask kept (pixels)")
+        .flag("centroids", "also write centroids.csv")
+        .flag("centroids-only", "only write centroids.csv, from the existing masks/");
+    args.parse(argc, argv);
+    Settings settings;
+    settings.segmentation.hsv_threshold = args.number("hsv-threshold");
+    settings.segmentation.dbscan_eps = args.number("eps");
+    settings.segmentation.dbscan_min_samples = static_cast<int>(args.integer("min-samples"));
+    settings.segmentation.min_mask_pixels = static_cast<int>(args.integer("min-pixels"));
+    settings.segment = !args.has("centroids-only");
+    settings.centroids = args.has("centroids") || args.has("centroids-only");
+    return fvp::cli::forEachFolder("fvp-segment", args.positional(),
+                                   [&](const auto& root) { process(root, settings); });
+  });
+}
