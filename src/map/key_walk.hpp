@@ -1,0 +1,130 @@
+#pragma once
+// Voxel traversal along a ray (Amanatides-Woo 3D DDA), written so that a walk
+// restricted to a parameter interval [ta, tb] visits exactly the keys that
+// OctoMap's computeRayKeys(origin, end) visits there: the same ray (float
+// origin, normalised float direction, float length, all held exactly in
+// doubles), the same voxel borders, the same tie-breaking and the same
+// stopping rules. The dual map relies on this to update each tree exactly as
+// a plain OctoMap tree given the whole ray would be, while walking only its
+// own part of the ray. (Private header of the map module.)
+
+#include <octomap/OcTreeKey.h>
+#include <octomap/octomap_types.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fvp::detail {
+
+struct WalkRay {
+  double origin[3];
+  double end[3];
+  double direction[3];  // unit
+  double length = 0;
+
+  Eigen::Vector3d originVector() const { return {origin[0], origin[1], origin[2]}; }
+  Eigen::Vector3d directionVector() const { return {direction[0], direction[1], direction[2]}; }
+};
+
+/// The ray of a scan point exactly as OctoMap computes it (float arithmetic).
+inline WalkRay makeScanRay(const octomap::point3d& origin, const octomap::point3d& end) {
+  octomap::point3d direction = end - origin;
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  WalkRay ray;
+  for (unsigned i = 0; i < 3; ++i) {
+    ray.origin[i] = origin(i);
+    ray.end[i] = end(i);
+    ray.direction[i] = direction(i);
+  }
+  ray.length = length;
+  return ray;
+}
+
+/// A ray in double precision (information gain, queries).
+inline WalkRay makeRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_direction,
+                       double length) {
+  WalkRay ray;
+  for (int i = 0; i < 3; ++i) {
+    ray.origin[i] = origin[i];
+    ray.direction[i] = unit_direction[i];
+    ray.end[i] = origin[i] + length * unit_direction[i];
+  }
+  ray.length = length;
+  return ray;
+}
+
+/// How a walk ends.
+enum class WalkEnd {
+  OctoMapScan,  // as computeRayKeys: stop before the end key or past `length`
+  Interval,     // stop only when a voxel is entered after tb (the end key is walked)
+};
+
+/// Calls visit(key, t_enter) for the keys of `tree` along `ray` whose part of
+/// the ray overlaps [ta, tb], in order; t_enter is where the ray enters the
+/// key's voxel (ta for the first). visit returns false to stop the walk.
+/// Returns false when `visit` stopped it.
+template <class Tree, class Visit>
+bool walkKeys(const Tree& tree, const WalkRay& ray, WalkEnd mode, double ta, double tb,
+              Visit&& visit) {
+  octomap::OcTreeKey key_origin, key_end;
+  if (!tree.coordToKeyChecked(ray.origin[0], ray.origin[1], ray.origin[2], key_origin) ||
+      !tree.coordToKeyChecked(ray.end[0], ray.end[1], ray.end[2], key_end)) {
+    return true;
+  }
+  const bool scan = mode == WalkEnd::OctoMapScan;
+  if (scan && (key_origin == key_end || ta > ray.length)) return true;  // nothing to walk
+  if (ta > tb) return true;
+  const double resolution = tree.getResolution();
+
+  octomap::OcTreeKey key = key_origin;
+  if (ta > 0) {  // fast-forward to the voxel holding the point at ta
+    for (unsigned i = 0; i < 3; ++i) key[i] = tree.coordToKey(ray.origin[i] + ta * ray.direction[i]);
+    if (scan && key == key_end) return true;
+  }
+  int step[3];
+  double t_max[3];
+  double t_delta[3];
+  for (unsigned i = 0; i < 3; ++i) {
+    const double d = ray.direction[i];
+    step[i] = d > 0.0 ? 1 : (d < 0.0 ? -1 : 0);
+    if (step[i] != 0) {
+      double border = tree.keyToCoord(key[i]);
+      border += static_cast<float>(step[i] * resolution * 0.5);  // as OctoMap: float half step
+      t_max[i] = (border - ray.origin[i]) / d;
+      t_delta[i] = resolution / std::fabs(d);
+    } else {
+      t_max[i] = std::numeric_limits<double>::max();
+      t_delta[i] = std::numeric_limits<double>::max();
+    }
+  }
+  if (scan && ta > 0 && std::min(std::min(t_max[0], t_max[1]), t_max[2]) > ray.length) {
+    return true;
+  }
+  if (!visit(key, ta > 0 ? ta : 0.0)) return false;
+
+  constexpr unsigned last_key = 0xFFFF;  // keys are 16 bits
+  while (true) {
+    unsigned dim;
+    if (t_max[0] < t_max[1]) {
+      dim = t_max[0] < t_max[2] ? 0 : 2;
+    } else {
+      dim = t_max[1] < t_max[2] ? 1 : 2;
+    }
+    const double t_enter = t_max[dim];
+    if (step[dim] < 0 ? key[dim] == 0 : key[dim] >= last_key) return true;  // leaves the tree
+    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
+    t_max[dim] += t_delta[dim];
+    if (scan) {
+      if (key == key_end) return true;
+      if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > ray.length) return true;
+    }
+    if (t_enter > tb) return true;
+    if (!visit(key, t_enter)) return false;
+  }
+}
+
+}  // namespace fvp::detail
