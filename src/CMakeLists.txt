@@ -32,5 +32,10 @@ fvp_add_module(planning
   PUBLIC fvp::map fvp::robot fvp::perception fvp::sim fvp::sizing
   PRIVATE yaml-cpp Threads::Threads
   FIND octomap OpenCV)
+# The Table I experiment harness (fvp-experiment).
+fvp_add_module(experiment
+  PUBLIC fvp::planning fvp::sizing
+  PRIVATE Threads::Threads
+  FIND octomap OpenCV)
 # The umbrella: everything.
-fvp_add_module(fvp PUBLIC fvp::planning)
+fvp_add_module(fvp PUBLIC fvp::experiment)

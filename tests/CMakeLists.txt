@@ -26,6 +26,7 @@ fvp_add_module_tests(sizing)
 fvp_add_module_tests(perception)
 fvp_add_module_tests(sim)
 fvp_add_module_tests(planning)
+fvp_add_module_tests(experiment)
 
 add_subdirectory(integration)
 if(FVP_BUILD_BENCHMARKS)

@@ -1,0 +1,48 @@
+#pragma once
+// The trials of a Table I experiment (DESIGN.md section 3; paper section VI):
+// for each tree topology and trial index one seeded scene, and every planner
+// variant run on the same scenes.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fvp::experiment {
+
+/// The eight planner variants of Table I, in the table's column order (names
+/// of their data/configs/*.yaml).
+const std::vector<std::string>& tableMethods();
+
+struct ExperimentOptions {
+  std::vector<std::string> methods = tableMethods();
+  std::vector<std::string> topologies = {"spindle", "central-leader", "bi-axis"};
+  int trials = 16;              // per topology
+  double budget_s = 120;        // planning + execution budget per trial
+  int jobs = 2;                 // trials run at once
+  std::uint64_t seed = 2023;    // base seed: scene seeds derive from it
+  std::string compute_time = "measured";  // how planner compute is charged
+};
+
+/// "paper": 3 topologies x 16 trials, 120 s (Table I). "quick": 3 topologies x
+/// 1 trial. fvp::Error on another name.
+ExperimentOptions preset(const std::string& name);
+
+struct Trial {
+  std::string method;
+  std::string topology;
+  std::string foliage;  // the paper's trees differ in foliage: it cycles with the trial
+  int index = 0;        // trial within its topology
+  std::uint64_t scene_seed = 0;
+
+  /// "spindle-03" : the scene's name, shared by every method.
+  std::string sceneName() const;
+  /// RESULTS/trials/<method>/<scene>.
+  std::filesystem::path folder(const std::filesystem::path& results) const;
+};
+
+/// Every (scene, method) pair, scenes outermost so that an interrupted run has
+/// compared all methods on the scenes it finished.
+std::vector<Trial> planTrials(const ExperimentOptions& options);
+
+}  // namespace fvp::experiment

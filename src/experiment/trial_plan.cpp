@@ -1,0 +1,52 @@
+#include <fvp/core/error.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/experiment/trial_plan.hpp>
+
+#include <cstdio>
+
+namespace fvp::experiment {
+
+const std::vector<std::string>& tableMethods() {
+  static const std::vector<std::string> methods = {"fvp",    "nag-fvp", "sm-fvp-lr", "sm-fvp-hr",
+                                                   "rvp-lr", "rvp-hr",  "rs",        "eds"};
+  return methods;
+}
+
+ExperimentOptions preset(const std::string& name) {
+  ExperimentOptions options;
+  if (name == "paper") return options;
+  if (name == "quick") {
+    options.trials = 1;
+    return options;
+  }
+  throw Error("unknown preset '" + name + "' (use paper or quick)");
+}
+
+std::string Trial::sceneName() const {
+  char index_text[16];
+  std::snprintf(index_text, sizeof index_text, "%02d", index);
+  return topology + "-" + index_text;
+}
+
+std::filesystem::path Trial::folder(const std::filesystem::path& results) const {
+  return results / "trials" / method / sceneName();
+}
+
+std::vector<Trial> planTrials(const ExperimentOptions& options) {
+  static const char* const kFoliage[] = {"low", "medium", "high"};
+  const Rng base(options.seed);
+  std::vector<Trial> trials;
+  for (int index = 0; index < options.trials; ++index) {
+    for (std::size_t t = 0; t < options.topologies.size(); ++t) {
+      // A scene's seed depends on its topology and index only, so adding
+      // trials or methods never changes the scenes already run.
+      Rng scene_rng = base.fork(t * 1000 + static_cast<std::uint64_t>(index));
+      const std::uint64_t seed = scene_rng.next() >> 1;
+      for (const std::string& method : options.methods)
+        trials.push_back({method, options.topologies[t], kFoliage[index % 3], index, seed});
+    }
+  }
+  return trials;
+}
+
+}  // namespace fvp::experiment

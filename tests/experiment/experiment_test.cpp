@@ -1,0 +1,136 @@
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/experiment/experiment.hpp>
+#include <fvp/io/capture_folder.hpp>
+#include <fvp/io/csv.hpp>
+#include <fvp/io/ground_truth_io.hpp>
+#include <fvp/io/tables.hpp>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <set>
+
+namespace fvp::experiment {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fvp_experiment_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(TrialPlan, EveryMethodRunsOnTheSameScenes) {
+  ExperimentOptions options = preset("paper");
+  const auto trials = planTrials(options);
+  ASSERT_EQ(trials.size(), 8u * 3 * 16);
+  std::set<std::pair<std::string, std::uint64_t>> scenes;
+  for (const Trial& t : trials) scenes.insert({t.sceneName(), t.scene_seed});
+  EXPECT_EQ(scenes.size(), 48u);  // one seed per scene name, shared by the 8 methods
+  std::set<std::uint64_t> seeds;
+  for (const auto& s : scenes) seeds.insert(s.second);
+  EXPECT_EQ(seeds.size(), 48u);
+}
+
+TEST(TrialPlan, MoreTrialsKeepTheScenesAlreadyPlanned) {
+  ExperimentOptions small = preset("quick"), large = preset("paper");
+  const auto a = planTrials(small), b = planTrials(large);
+  for (const Trial& t : a) {
+    bool found = false;
+    for (const Trial& u : b)
+      found |= u.method == t.method && u.sceneName() == t.sceneName() && u.scene_seed == t.scene_seed;
+    EXPECT_TRUE(found) << t.method << " " << t.sceneName();
+  }
+  EXPECT_THROW(preset("nope"), Error);
+}
+
+// A runner whose sizes are the truth plus a known error: +1 mm on every
+// fruitlet for "good", +2 mm for "bad", and "bad" misses the last fruitlet.
+void fakeRun(const Trial& trial, const fs::path& folder, const ExperimentOptions&) {
+  CaptureFolder capture = CaptureFolder::create(folder, StereoCamera::fieldDefault());
+  capture.writePose(0, Pose::Identity());
+  GroundTruth truth;
+  std::vector<SizeRow> sizes;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d center(0.02 * i, 0, 1);
+    truth.fruitlets.push_back({i, center, 8.0 + i, "red"});
+    if (trial.method == "bad" && i == 3) continue;
+    sizes.push_back({i, 8.0 + i + (trial.method == "good" ? 1.0 : 2.0), 1, 0, i + 1, center});
+  }
+  writeGroundTruth(folder / "ground_truth.yaml", truth);
+  writeSizes(folder / "sizes.csv", sizes);
+  writeMetrics(folder / "metrics.json", Metrics{});
+}
+
+TEST(Experiment, PoolsPerMethodAndWritesTheTables) {
+  const fs::path results = scratch("pool");
+  ExperimentOptions options = preset("quick");
+  options.methods = {"good", "bad"};
+  const ExperimentReport report = runExperiment(options, results, fakeRun);
+  ASSERT_EQ(report.columns.size(), 2u);
+  EXPECT_TRUE(report.failures.empty());
+  const Metrics good = report.columns[0].metrics, bad = report.columns[1].metrics;
+  EXPECT_EQ(report.columns[0].trials, 3);
+  EXPECT_DOUBLE_EQ(good.mp, 100.0);
+  EXPECT_NEAR(good.mae_mm, 1.0, 1e-12);
+  EXPECT_NEAR(good.mape, 100.0 / 4 * (1 / 8.0 + 1 / 9.0 + 1 / 10.0 + 1 / 11.0), 1e-9);
+  EXPECT_NEAR(bad.mp, 75.0, 1e-12);
+  EXPECT_NEAR(bad.mae_mm, 2.0, 1e-12);
+  EXPECT_EQ(bad.gt, 12);
+  EXPECT_EQ(bad.matched, 9);
+
+  const CsvTable table = CsvTable::read(results / "table.csv");
+  EXPECT_EQ(table.header(), (std::vector<std::string>{"metric", "good", "bad"}));
+  ASSERT_EQ(table.size(), 4u);
+  EXPECT_EQ(table.rows()[0][0], "MP");
+  EXPECT_EQ(table.rows()[3][0], "R2");
+  EXPECT_DOUBLE_EQ(table.number(2, "bad"), bad.mape);
+  EXPECT_EQ(CsvTable::read(results / "trials.csv").size(), 6u);
+  EXPECT_TRUE(fs::exists(results / "plots" / "good.svg"));
+  EXPECT_NE(readText(results / "table.md").find("| MAE (mm) |"), std::string::npos);
+}
+
+TEST(Experiment, ResumesSkippingFinishedAndRedoingInterruptedTrials) {
+  const fs::path results = scratch("resume");
+  ExperimentOptions options = preset("quick");
+  options.methods = {"good"};
+  options.jobs = 1;
+  std::atomic<int> calls{0};
+  const TrialRunner counting = [&](const Trial& t, const fs::path& f, const ExperimentOptions& o) {
+    ++calls;
+    fakeRun(t, f, o);
+  };
+  runExperiment(options, results, counting);
+  EXPECT_EQ(calls, 3);
+  // Interrupt one trial: it lost its metrics.json and has a stray file.
+  const Trial victim = planTrials(options)[1];
+  fs::remove(victim.folder(results) / "metrics.json");
+  writeTextAtomic(victim.folder(results) / "half-written.tmp", "x");
+  const ExperimentReport report = runExperiment(options, results, counting);
+  EXPECT_EQ(calls, 4);  // only the interrupted one ran again
+  EXPECT_FALSE(fs::exists(victim.folder(results) / "half-written.tmp"));
+  EXPECT_EQ(report.trials.size(), 3u);
+}
+
+TEST(Experiment, AFailingTrialIsReportedAndTheRestContinue) {
+  const fs::path results = scratch("fail");
+  ExperimentOptions options = preset("quick");
+  options.methods = {"good"};
+  const TrialRunner flaky = [&](const Trial& t, const fs::path& f, const ExperimentOptions& o) {
+    if (t.topology == "bi-axis") throw Error("no tag in view");
+    fakeRun(t, f, o);
+  };
+  const ExperimentReport report = runExperiment(options, results, flaky);
+  ASSERT_EQ(report.failures.size(), 1u);
+  EXPECT_NE(report.failures[0].find("no tag in view"), std::string::npos);
+  EXPECT_EQ(report.trials.size(), 2u);
+}
+
+TEST(ResultsTable, PaperFiguresAreTableOne) {
+  EXPECT_DOUBLE_EQ(paperFigures("fvp")->mape, 6.17);
+  EXPECT_DOUBLE_EQ(paperFigures("rvp-hr")->mp, 80.0);
+  EXPECT_FALSE(paperFigures("good"));
+}
+
+}  // namespace
+}  // namespace fvp::experiment
