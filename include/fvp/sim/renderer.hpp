@@ -1,0 +1,70 @@
+#pragma once
+// Embree ray-cast stereo rendering of a scene: rectified left and right images
+// lit by ONE flash midway between the lenses (identical shading in both views,
+// as the real camera's single flash), plus exact per-pixel truth for the left
+// image.
+
+#include <fvp/core/pose.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/core/stereo_camera.hpp>
+#include <fvp/sim/scene.hpp>
+#include <fvp/sim/wind.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace fvp::sim {
+
+struct RenderOptions {
+  bool wind = true;       // displace each cluster rigidly (WindModel)
+  bool noise = true;      // Gaussian sensor noise on the 8-bit images
+  double noise_sigma = 2.0;  // grey levels
+  bool antialias = true;  // 2x2 supersampling of pixels on object edges
+  bool truth = true;      // fill depth/disparity/instances of StereoFrame
+  int threads = 0;        // 0 = std::thread::hardware_concurrency()
+  WindModel wind_model;
+};
+
+struct StereoFrame {
+  cv::Mat left, right;  // CV_8UC3 BGR
+  // Left-image truth at pixel centres (no antialiasing), when options.truth:
+  cv::Mat depth;      // CV_32FC1, z in the left optical frame, metres; 0 = nothing hit
+  cv::Mat disparity;  // CV_32FC1, fx*baseline/depth, pixels; 0 = nothing hit
+  cv::Mat instances;  // CV_16UC1, fruitlet id + 1; 0 = not a fruitlet
+  std::vector<Eigen::Vector3d> wind;  // this frame's offset of each cluster, world, metres
+};
+
+/// Holds the Embree scene of one fvp scene: build once, render many frames.
+/// Not copyable; one render at a time per Renderer (it uses all threads).
+class Renderer {
+ public:
+  explicit Renderer(const Scene& scene);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// One stereo pair with the left camera at `left_to_world` (optical frame).
+  /// Wind offsets, then noise, are drawn from `rng`.
+  StereoFrame render(const StereoCamera& camera, const Pose& left_to_world,
+                     const RenderOptions& options, Rng& rng);
+  /// Same, with given per-cluster offsets (size = clusters; empty = none).
+  StereoFrame render(const StereoCamera& camera, const Pose& left_to_world,
+                     const RenderOptions& options, const std::vector<Eigen::Vector3d>& wind,
+                     Rng& rng);
+
+  const Scene& scene() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Convenience: builds a Renderer and renders one frame.
+StereoFrame renderStereo(const Scene& scene, const StereoCamera& camera, const Pose& left_to_world,
+                         const RenderOptions& options, Rng& rng);
+
+}  // namespace fvp::sim
