@@ -47,23 +47,19 @@ EllipseRow ellipseRow(const cv::RotatedRect& box) {
 
 }  // namespace
 
-std::vector<cv::Point2f> maskOutline(const cv::Mat& labels, int detection, MaskOutline outline) {
+std::vector<cv::Point2f> maskOutline(const cv::Mat& labels, int detection) {
   checkLabels(labels);
   static const int kSteps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   std::vector<cv::Point2f> points;
   for (int row = 0; row < labels.rows; ++row) {
     for (int col = 0; col < labels.cols; ++col) {
       if (!isDetection(labels, row, col, detection)) continue;
-      bool boundary = false;
+      // Interior pixels never bound the hull, so only boundary pixels are kept.
       for (const auto& step : kSteps) {
         if (isDetection(labels, row + step[1], col + step[0], detection)) continue;
-        boundary = true;
-        if (outline == MaskOutline::PixelEdges)
-          points.emplace_back(col + 0.5f * step[0], row + 0.5f * step[1]);
-      }
-      // Interior pixels never bound the hull, so only boundary centres are kept.
-      if (boundary && outline == MaskOutline::PixelCenters)
         points.emplace_back(static_cast<float>(col), static_cast<float>(row));
+        break;
+      }
     }
   }
   return points;
@@ -113,7 +109,7 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   const double d = maskDisparity(crop_labels, crop_disparity, detection, options.disparity);
   if (d <= 0) return std::nullopt;
 
-  std::vector<cv::Point2f> outline = maskOutline(crop_labels, detection, options.outline);
+  std::vector<cv::Point2f> outline = maskOutline(crop_labels, detection);
   for (cv::Point2f& p : outline) p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   std::vector<cv::Point2f> hull;
   cv::convexHull(outline, hull);

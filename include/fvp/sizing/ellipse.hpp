@@ -1,6 +1,7 @@
 #pragma once
 // Ellipse fitting and per-view sizing (DESIGN.md section 3 "Sizing"):
-// cv::fitEllipse on the convex hull of a detection's mask, then
+// cv::fitEllipse on the convex hull of a detection's mask pixels (the
+// authors' code), then
 // size = baseline * minor_axis_px / d, d a disparity statistic of the mask.
 
 #include <fvp/io/tables.hpp>
@@ -17,20 +18,8 @@ enum class DisparityStatistic {
   Maximum,  // the authors' final code
 };
 
-/// Which points outline a mask before the convex hull.
-enum class MaskOutline {
-  /// Midpoints of the pixel edges between mask and background (the 0.5
-  /// iso-contour of the binary mask). A shape rasterised by pixel centres has
-  /// its true edge there on average, so a disc is sized without the ~1 px
-  /// shrinkage of pixel centres.
-  PixelEdges,
-  /// Centres of the mask pixels (the authors' code).
-  PixelCenters,
-};
-
 struct EllipseOptions {
   DisparityStatistic disparity = DisparityStatistic::Median;
-  MaskOutline outline = MaskOutline::PixelEdges;
   int min_pixels = 5;  // smaller masks are not sized
 };
 
@@ -42,8 +31,12 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
                                               int detection, double baseline,
                                               const EllipseOptions& options = {});
 
-/// The outline points of a detection's mask (see MaskOutline), in pixels.
-std::vector<cv::Point2f> maskOutline(const cv::Mat& labels, int detection, MaskOutline outline);
+/// The centres of the detection's boundary pixels (mask pixels with a 4-neighbour
+/// outside the mask), whose convex hull is the hull of the whole mask. The
+/// hull of pixel centres lies inside the rasterised shape's true edge, so a
+/// disc comes out slightly small: -0.34 px of diameter at 26 px, -0.26 px at
+/// 60 px (measured on discs rasterised by pixel centres).
+std::vector<cv::Point2f> maskOutline(const cv::Mat& labels, int detection);
 
 /// `statistic` of the valid disparities of a detection; 0 when there are none.
 double maskDisparity(const cv::Mat& labels, const cv::Mat& disparity, int detection,
