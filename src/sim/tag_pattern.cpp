@@ -4,7 +4,6 @@
 
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
-#include <apriltag/common/image_u8.h>
 
 namespace fvp::sim {
 
@@ -15,15 +14,23 @@ TagPattern tagPattern(const std::string& family, int id) {
     tag36h11_destroy(tf);
     throw Error("tag id " + std::to_string(id) + " is not in tag36h11");
   }
-  // libapriltag's own rendering of the code: white border, black square, bits.
-  image_u8_t* image = apriltag_to_image(tf, id);
+  // As libapriltag prints a tag (apriltag_to_image): a white outer ring, the
+  // black square of width_at_border cells, and the code's bits, most
+  // significant first, at (bit_x, bit_y) from the black square's corner.
   TagPattern pattern;
-  pattern.cells = image->width;
+  pattern.cells = tf->total_width;
   pattern.border_cells = tf->width_at_border;
-  for (int r = 0; r < image->height && r < 16; ++r)
-    for (int c = 0; c < image->width && c < 16; ++c)
-      pattern.white[r * 16 + c] = image->buf[r * image->stride + c] > 127;
-  image_u8_destroy(image);
+  const int start = (tf->total_width - tf->width_at_border) / 2;
+  for (int r = 0; r < pattern.cells; ++r)
+    for (int c = 0; c < pattern.cells; ++c) {
+      const bool inside = r >= start && r < start + pattern.border_cells && c >= start &&
+                          c < start + pattern.border_cells;
+      pattern.white[r * 16 + c] = !inside;
+    }
+  const std::uint64_t code = tf->codes[id];
+  for (unsigned i = 0; i < tf->nbits; ++i)
+    if (code & (std::uint64_t(1) << (tf->nbits - i - 1)))
+      pattern.white[(tf->bit_y[i] + start) * 16 + tf->bit_x[i] + start] = true;
   tag36h11_destroy(tf);
   return pattern;
 }

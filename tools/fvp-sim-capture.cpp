@@ -1,0 +1,80 @@
+// fvp-sim-capture: render stereo frames of a scene at given camera poses into
+// a capture folder.
+#include "cli.hpp"
+
+#include <fvp/core/error.hpp>
+#include <fvp/io/pose_io.hpp>
+#include <fvp/sim/capture.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The field camera, optionally scaled (smaller images for quick looks and tests).
+fvp::StereoCamera scaledCamera(double scale) {
+  const fvp::StereoCamera c = fvp::StereoCamera::fieldDefault();
+  if (scale == 1.0) return c;
+  const int w = static_cast<int>(std::lround(c.width() * scale));
+  const int h = static_cast<int>(std::lround(c.height() * scale));
+  return fvp::StereoCamera(c.fx() * scale, c.fy() * scale, (c.cx() + 0.5) * scale - 0.5,
+                           (c.cy() + 0.5) * scale - 0.5, w, h, c.baseline());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-sim-capture", [&] {
+    fvp::cli::Args args(
+        "fvp-sim-capture",
+        "--scene SCENE.yaml --poses POSES.yaml -o CAPTURE [--truth] [--no-wind] [--no-noise] "
+        "[--seed N] [--preview]",
+        "Renders the scene (Embree ray casting, one flash between the lenses) at each\n"
+        "camera pose of the pose list into a capture folder: camera_info, images/left,\n"
+        "images/right, poses, ground_truth.yaml. --truth adds exact per-frame truth:\n"
+        "truth/depth/NNNNNN.tiff (z, metres), truth/disparity/NNNNNN.tiff (pixels),\n"
+        "truth/instances/NNNNNN.png (16-bit, fruitlet id + 1, 0 = none) with the legend\n"
+        "truth/instances.yaml, and truth/wind.yaml (per-frame cluster offsets).\n"
+        "Wind (clusters displaced 3-5 mm, up to 1 cm) and image noise are on by default.");
+    args.option("scene", "", "scene file (fvp-sim-scene)")
+        .option("poses", "", "pose list: poses: [{translation, quaternion}, ...] (left camera)")
+        .option("out", "", "capture folder to write (also -o)")
+        .flag("truth", "also write exact depth, disparity and instance images")
+        .flag("no-wind", "clusters stay at rest")
+        .flag("no-noise", "noise-free images")
+        .option("seed", "0", "seed of wind and noise")
+        .flag("preview", "also write preview/NNNNNN.png: left image with fruitlet outlines")
+        .option("scale", "1", "image scale relative to the 1440x1080 field camera")
+        .option("threads", "0", "render threads (0 = all cores)");
+    std::vector<char*> argv_long(argv, argv + argc);
+    static char out_flag[] = "--out";
+    for (auto& a : argv_long)
+      if (std::string(a) == "-o") a = out_flag;
+    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    for (const char* required : {"scene", "poses", "out"})
+      if (!args.has(required) || args.get(required).empty())
+        throw fvp::cli::UsageError(std::string("--") + required + " is required");
+    const double scale = args.number("scale");
+    if (!(scale > 0.05 && scale <= 4)) throw fvp::cli::UsageError("--scale must be in (0.05, 4]");
+    const long seed = args.integer("seed");
+    if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
+
+    const fvp::sim::Scene scene = fvp::sim::readScene(args.get("scene"));
+    const std::vector<fvp::Pose> poses = fvp::readPoseList(args.get("poses"));
+    fvp::sim::CaptureOptions options;
+    options.truth = args.has("truth");
+    options.preview = args.has("preview");
+    options.seed = static_cast<std::uint64_t>(seed);
+    options.render.wind = !args.has("no-wind");
+    options.render.noise = !args.has("no-noise");
+    options.render.threads = static_cast<int>(args.integer("threads"));
+    fvp::sim::writeSimCapture(scene, scaledCamera(scale), poses, args.get("out"), options,
+                              [](int done, int total) {
+                                std::cerr << "fvp-sim-capture: frame " << done << "/" << total
+                                          << "\n";
+                              });
+    return 0;
+  });
+}
