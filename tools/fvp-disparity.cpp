@@ -1,12 +1,11 @@
 // fvp-disparity: SGBM disparity maps from the rectified stereo pairs of
 // capture folders (DESIGN.md section 3), written to disparities/NNNNNN.tiff.
-#include "cli.hpp"
-
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/perception/disparity.hpp>
-
 #include <iostream>
+
+#include "cli.hpp"
 
 namespace {
 

@@ -1,15 +1,14 @@
 // fvp-segment: fruitlet instance masks of simulated images (nearest palette
 // colour in HSV, DBSCAN on 3D points), written to masks/NNNNNN.png; with
 // --centroids also centroids.csv from the masks.
-#include "cli.hpp"
-
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/tables.hpp>
 #include <fvp/perception/centroids.hpp>
 #include <fvp/perception/segmentation.hpp>
-
 #include <iostream>
+
+#include "cli.hpp"
 
 namespace {
 

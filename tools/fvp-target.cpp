@@ -1,13 +1,12 @@
 // fvp-target: the target cluster and its Attention Region from one frame
 // (AprilTag + density map of fruitlet centroids), written to attention.yaml.
-#include "cli.hpp"
-
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/image_io.hpp>
 #include <fvp/perception/target_cluster.hpp>
-
 #include <iostream>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -27,12 +26,11 @@ fvp::TargetOptions targetOptions(const fvp::cli::Args& args) {
 
 void requireFrame(const fvp::CaptureFolder& capture, fvp::Stream stream, fvp::FrameId id,
                   const std::string& hint) {
-  if (!capture.has(stream, id))
-    throw fvp::Error(capture.path(stream, id), "no such file" + hint);
+  if (!capture.has(stream, id)) throw fvp::Error(capture.path(stream, id), "no such file" + hint);
 }
 
-void process(const std::filesystem::path& root, fvp::FrameId id,
-             const fvp::TargetOptions& options, const std::string& preview) {
+void process(const std::filesystem::path& root, fvp::FrameId id, const fvp::TargetOptions& options,
+             const std::string& preview) {
   const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
   requireFrame(capture, fvp::Stream::LeftImage, id, "");
   requireFrame(capture, fvp::Stream::Pose, id, "");
@@ -54,8 +52,8 @@ void process(const std::filesystem::path& root, fvp::FrameId id,
   const auto& c = result.region.center;
   std::cerr << root.string() << ": tag " << result.tag.id << ", " << result.fruitlets.size()
             << " fruitlets in " << result.clusters.centres.size() << " clusters; target has "
-            << members << "; sphere at (" << c.x() << ", " << c.y() << ", " << c.z()
-            << ") radius " << result.region.radius << " m\n";
+            << members << "; sphere at (" << c.x() << ", " << c.y() << ", " << c.z() << ") radius "
+            << result.region.radius << " m\n";
 }
 
 }  // namespace

@@ -1,6 +1,3 @@
-#include <fvp/core/error.hpp>
-#include <fvp/perception/apriltag.hpp>
-
 #include <apriltag/apriltag.h>
 #include <apriltag/apriltag_pose.h>
 #include <apriltag/tag16h5.h>
@@ -8,11 +5,13 @@
 #include <apriltag/tag36h11.h>
 #include <apriltag/tagStandard41h12.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <fvp/core/error.hpp>
+#include <fvp/perception/apriltag.hpp>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 
 namespace fvp {
 namespace {
@@ -52,8 +51,8 @@ TagDetection toDetection(apriltag_detection_t* det, const StereoCamera& camera,
   out.decision_margin = det->decision_margin;
   out.center = {det->c[0], det->c[1]};
   for (int i = 0; i < 4; ++i) out.corners[i] = {det->p[i][0], det->p[i][1]};
-  apriltag_detection_info_t info{det, options.size_m, camera.fx(), camera.fy(), camera.cx(),
-                                 camera.cy()};
+  apriltag_detection_info_t info{det,         options.size_m, camera.fx(),
+                                 camera.fy(), camera.cx(),    camera.cy()};
   apriltag_pose_t pose{nullptr, nullptr};
   out.pose_error = estimate_tag_pose(&info, &pose);
   out.tag_in_camera = fromApriltagFrame(pose);
@@ -67,6 +66,25 @@ TagDetection toDetection(apriltag_detection_t* det, const StereoCamera& camera,
 
 }  // namespace
 
+TagBitmap tagBitmap(const std::string& family_name, int id) {
+  const Family family = familyByName(family_name);
+  std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> tag_family(family.create(),
+                                                                              family.destroy);
+  if (id < 0 || static_cast<std::uint32_t>(id) >= tag_family->ncodes)
+    throw Error("AprilTag " + family_name + " has no id " + std::to_string(id));
+  image_u8_t* image = apriltag_to_image(tag_family.get(), id);
+  TagBitmap bitmap;
+  bitmap.width_at_border = tag_family->width_at_border;
+  bitmap.cells = cv::Mat(image->height, image->width, CV_8UC1);
+  for (int r = 0; r < image->height; ++r)
+    for (int c = 0; c < image->width; ++c)
+      bitmap.cells.at<std::uint8_t>(r, c) = image->buf[r * image->stride + c];
+  // image_u8_destroy is not exported by libapriltag 3.3: it frees both blocks.
+  std::free(image->buf);
+  std::free(image);
+  return bitmap;
+}
+
 std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,
                                      const Pose& camera_pose, const TagOptions& options) {
   if (image.empty() || image.depth() != CV_8U) throw Error("AprilTag: image must be 8-bit");
@@ -79,7 +97,7 @@ std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& c
 
   const Family family = familyByName(options.family);
   std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> tag_family(family.create(),
-                                                                               family.destroy);
+                                                                              family.destroy);
   std::unique_ptr<apriltag_detector_t, void (*)(apriltag_detector_t*)> detector(
       apriltag_detector_create(), apriltag_detector_destroy);
   apriltag_detector_add_family(detector.get(), tag_family.get());
@@ -98,9 +116,8 @@ std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& c
     detections.push_back(toDetection(det, camera, camera_pose, options));
   }
   apriltag_detections_destroy(found);
-  std::sort(detections.begin(), detections.end(), [](const auto& a, const auto& b) {
-    return a.decision_margin > b.decision_margin;
-  });
+  std::sort(detections.begin(), detections.end(),
+            [](const auto& a, const auto& b) { return a.decision_margin > b.decision_margin; });
   return detections;
 }
 

@@ -1,9 +1,8 @@
+#include <algorithm>
+#include <cstdint>
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/perception/centroids.hpp>
-
-#include <algorithm>
-#include <cstdint>
 #include <map>
 
 #include "depth_edges.hpp"
@@ -58,7 +57,8 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
     for (const auto& p : points) {
-      if (options.max_depth_deviation >= 0 && std::abs(p.z() - median) > options.max_depth_deviation)
+      if (options.max_depth_deviation >= 0 &&
+          std::abs(p.z() - median) > options.max_depth_deviation)
         continue;
       const Eigen::Vector3d world = camera_pose * p;
       if (attention && !attention->contains(world)) continue;
@@ -79,8 +79,7 @@ std::vector<CentroidRow> captureCentroids(const CaptureFolder& capture,
   for (const FrameId id : capture.frames(Stream::Mask)) {
     if (!capture.has(Stream::Disparity, id) || !capture.has(Stream::Pose, id)) continue;
     for (const auto& c : detectionCentroids(capture.disparity(id), capture.mask(id),
-                                            capture.pose(id), capture.camera(), attention,
-                                            options))
+                                            capture.pose(id), capture.camera(), attention, options))
       rows.push_back({id, c.detection, c.position, c.points});
   }
   return rows;

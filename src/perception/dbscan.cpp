@@ -3,12 +3,11 @@
 // all core, and clusters connect cell to cell (union-find) instead of point to
 // point. Neighbours of a point lie in the 5x5x5 cells around its own.
 
-#include <fvp/core/error.hpp>
-#include <fvp/perception/dbscan.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fvp/core/error.hpp>
+#include <fvp/perception/dbscan.hpp>
 #include <limits>
 #include <numeric>
 #include <unordered_map>

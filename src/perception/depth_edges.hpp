@@ -1,9 +1,8 @@
 #pragma once
 // Internal: depth-edge test shared by point clouds, segmentation and centroids.
 
-#include <opencv2/core.hpp>
-
 #include <cmath>
+#include <opencv2/core.hpp>
 
 namespace fvp::detail {
 
@@ -12,8 +11,8 @@ inline bool validDisparity(float d) { return std::isfinite(d) && d > 0.0f; }
 /// True when a valid 8-neighbour of (u, v) in `disparity` (CV_32FC1) has a
 /// depth farther from `depth` than `jump_abs + jump_rel * depth`; never true
 /// when jump_abs < 0 (the test is off).
-inline bool onDepthEdge(const cv::Mat& disparity, int u, int v, double depth,
-                        double focal_baseline, double jump_abs, double jump_rel) {
+inline bool onDepthEdge(const cv::Mat& disparity, int u, int v, double depth, double focal_baseline,
+                        double jump_abs, double jump_rel) {
   if (jump_abs < 0) return false;
   const double allowed = jump_abs + jump_rel * depth;
   for (int dv = -1; dv <= 1; ++dv) {

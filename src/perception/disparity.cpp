@@ -1,6 +1,5 @@
 #include <fvp/core/error.hpp>
 #include <fvp/perception/disparity.hpp>
-
 #include <opencv2/calib3d.hpp>
 
 namespace fvp {
@@ -51,8 +50,8 @@ cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOp
   const int p2 = options.p2 > 0 ? options.p2 : 32 * area;
   const cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(
       options.min_disparity, options.num_disparities, options.block_size, p1, p2,
-      options.disp12_max_diff, options.pre_filter_cap, options.uniqueness,
-      options.speckle_window, options.speckle_range, openCvMode(options.mode));
+      options.disp12_max_diff, options.pre_filter_cap, options.uniqueness, options.speckle_window,
+      options.speckle_range, openCvMode(options.mode));
   cv::Mat fixed_point;  // CV_16S, disparity * 16; invalid = (min_disparity - 1) * 16
   sgbm->compute(left, right, fixed_point);
   cv::Mat disparity;

@@ -1,7 +1,6 @@
-#include <fvp/perception/palette.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/perception/palette.hpp>
 
 namespace fvp {
 

@@ -1,11 +1,10 @@
+#include <array>
+#include <cstdint>
+#include <deque>
 #include <fvp/core/error.hpp>
 #include <fvp/perception/dbscan.hpp>
 #include <fvp/perception/palette.hpp>
 #include <fvp/perception/segmentation.hpp>
-
-#include <array>
-#include <cstdint>
-#include <deque>
 #include <map>
 #include <vector>
 
@@ -33,8 +32,8 @@ int clusterColor(const std::vector<Pixel>& pixels, const cv::Mat& disparity,
     const float d = disparity.at<float>(px.v, px.u);
     if (!detail::validDisparity(d)) continue;
     const double depth = focal_baseline / d;
-    if (detail::onDepthEdge(disparity, px.u, px.v, depth, focal_baseline,
-                            options.discontinuity_abs, options.discontinuity_rel))
+    if (detail::onDepthEdge(disparity, px.u, px.v, depth, focal_baseline, options.discontinuity_abs,
+                            options.discontinuity_rel))
       continue;
     points.push_back(camera.unproject(px.u, px.v, depth));
     clustered.push_back(px);

@@ -1,8 +1,7 @@
-#include <fvp/core/error.hpp>
-#include <fvp/perception/target_cluster.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/perception/target_cluster.hpp>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -38,8 +37,7 @@ class DensityGrid {
       const Eigen::Vector3i c = cellOf(p);
       for (int x = std::max(c.x() - reach, 0); x <= std::min(c.x() + reach, size_.x() - 1); ++x)
         for (int y = std::max(c.y() - reach, 0); y <= std::min(c.y() + reach, size_.y() - 1); ++y)
-          for (int z = std::max(c.z() - reach, 0); z <= std::min(c.z() + reach, size_.z() - 1);
-               ++z)
+          for (int z = std::max(c.z() - reach, 0); z <= std::min(c.z() + reach, size_.z() - 1); ++z)
             at(x, y, z) += std::exp(-(centre(x, y, z) - p).squaredNorm() * inv_two_var);
     }
   }
@@ -64,8 +62,8 @@ class DensityGrid {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           const int nx = x + dx, ny = y + dy, nz = z + dz;
-          if (nx < 0 || ny < 0 || nz < 0 || nx >= size_.x() || ny >= size_.y() ||
-              nz >= size_.z() || (dx == 0 && dy == 0 && dz == 0))
+          if (nx < 0 || ny < 0 || nz < 0 || nx >= size_.x() || ny >= size_.y() || nz >= size_.z() ||
+              (dx == 0 && dy == 0 && dz == 0))
             continue;
           const double w = at(nx, ny, nz);
           // Ties (plateaus) go to the neighbour earlier in scan order, so a

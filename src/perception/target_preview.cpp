@@ -1,11 +1,9 @@
-#include <fvp/core/error.hpp>
-#include <fvp/perception/target_cluster.hpp>
-
-#include <opencv2/imgproc.hpp>
-
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <fvp/core/error.hpp>
+#include <fvp/perception/target_cluster.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace fvp {
 namespace {
@@ -22,7 +20,8 @@ const std::array<cv::Scalar, 8> kClusterColours{{{0, 0, 255},
 void drawTag(cv::Mat& canvas, const TagDetection& tag) {
   std::vector<cv::Point> outline;
   for (const auto& c : tag.corners)
-    outline.emplace_back(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y())));
+    outline.emplace_back(static_cast<int>(std::lround(c.x())),
+                         static_cast<int>(std::lround(c.y())));
   cv::polylines(canvas, outline, true, cv::Scalar(0, 255, 0), 3, cv::LINE_AA);
   cv::putText(canvas, "tag " + std::to_string(tag.id),
               cv::Point(static_cast<int>(tag.center.x()), static_cast<int>(tag.center.y())),
@@ -57,7 +56,8 @@ void drawSphere(cv::Mat& canvas, const Pose& camera_pose, const StereoCamera& ca
     const Eigen::Vector3d p = rim_centre + rim_radius * (std::cos(a) * e1 + std::sin(a) * e2);
     if (p.z() <= 0) return;
     const Eigen::Vector2d px = camera.project(p);
-    outline.emplace_back(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y())));
+    outline.emplace_back(static_cast<int>(std::lround(px.x())),
+                         static_cast<int>(std::lround(px.y())));
   }
   cv::polylines(canvas, outline, true, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
 }

@@ -7,13 +7,11 @@
 // upright tag image and y up. libapriltag's estimate_tag_pose reports a frame
 // with y down and z into the face; the two differ by a half turn about x.
 
+#include <Eigen/Core>
+#include <array>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include <array>
 #include <string>
 #include <vector>
 
@@ -38,6 +36,15 @@ struct TagDetection {
   Pose tag_in_camera = Pose::Identity();
   Pose tag_in_world = Pose::Identity();
 };
+
+/// A tag's printable bitmap: one pixel per cell, white border included
+/// (CV_8UC1, 255 white, 0 black, row 0 at the top of the upright tag), and the
+/// width of its black square in cells (the tag size measures that square).
+struct TagBitmap {
+  cv::Mat cells;
+  int width_at_border = 0;
+};
+TagBitmap tagBitmap(const std::string& family, int id);
 
 /// Every tag of `options.family` in a BGR or grey image, strongest first.
 std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,

@@ -2,14 +2,12 @@
 // Fruitlet centroids: the mean of a detection's valid 3D points (world
 // frame), keeping only points inside the Attention Region when one is given.
 
+#include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/io/tables.hpp>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
 #include <optional>
 #include <vector>
 
@@ -29,9 +27,9 @@ struct CentroidOptions {
 };
 
 struct DetectionCentroid {
-  int detection = 0;  // mask label
+  int detection = 0;                                   // mask label
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame
-  int points = 0;  // 3D points averaged
+  int points = 0;                                      // 3D points averaged
 };
 
 /// One centroid per mask label with enough valid points, ascending label.

@@ -3,7 +3,6 @@
 // stays fast on tens of thousands of points.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace fvp {

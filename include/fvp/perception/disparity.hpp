@@ -3,7 +3,6 @@
 // matching, with the reference parameters of DESIGN.md section 3.
 
 #include <opencv2/core.hpp>
-
 #include <string>
 
 namespace fvp {

@@ -3,13 +3,11 @@
 // what the dual map integrates. Built from the frame's disparity, its
 // instance mask (ROI = any detection), its camera pose and the stereo camera.
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include <cstdint>
 #include <vector>
 
 namespace fvp {

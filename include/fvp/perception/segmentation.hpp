@@ -6,7 +6,6 @@
 // apart in space even when near in the image); small masks are dropped.
 
 #include <fvp/core/stereo_camera.hpp>
-
 #include <opencv2/core.hpp>
 
 namespace fvp {

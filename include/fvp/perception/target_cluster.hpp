@@ -5,15 +5,13 @@
 // goes to the nearest centre; the centre nearest the AprilTag is the target;
 // a sphere around its fruitlets is the Attention Region.
 
+#include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/perception/apriltag.hpp>
 #include <fvp/perception/centroids.hpp>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
 #include <vector>
 
 namespace fvp {
