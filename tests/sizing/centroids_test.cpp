@@ -1,0 +1,64 @@
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/centroids.hpp>
+
+#include <gtest/gtest.h>
+
+namespace fvp {
+namespace {
+
+// A fronto-parallel square patch at depth z: its centroid is the unprojected
+// centre of the patch's pixels, moved by the pose.
+TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
+  const StereoCamera camera(500, 500, 50, 40, 100, 80, 0.06);
+  const double depth = 0.4;
+  cv::Mat labels = cv::Mat::zeros(80, 100, CV_16UC1);
+  cv::Mat disparity = cv::Mat::zeros(80, 100, CV_32FC1);
+  labels(cv::Rect(20, 10, 11, 5)).setTo(1);  // columns 20..30, rows 10..14
+  disparity.setTo(camera.disparityFromDepth(depth));
+  labels(cv::Rect(60, 50, 4, 4)).setTo(2);
+  disparity(cv::Rect(60, 50, 4, 4)).setTo(0);  // detection 2: no valid disparity
+  disparity.at<float>(14, 30) = std::nanf("");  // one invalid pixel of detection 1
+
+  Pose pose = Pose::Identity();
+  pose.translate(Eigen::Vector3d(1, 2, 3));
+  pose.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+  const auto centroids = detectionCentroids(disparity, labels, camera, pose);
+  ASSERT_EQ(centroids.size(), 1u);
+  EXPECT_EQ(centroids[0].detection, 1);
+  EXPECT_EQ(centroids[0].points, 54);
+  // Mean pixel of the 54 valid pixels: 55 pixels minus (30, 14).
+  const double u = (25.0 * 55 - 30) / 54, v = (12.0 * 55 - 14) / 54;
+  const Eigen::Vector3d expected = pose * camera.unproject(u, v, depth);
+  EXPECT_LT((centroids[0].position - expected).norm(), 1e-9);
+}
+
+TEST(Centroids, AttentionRegionKeepsOnlyInsidePoints) {
+  const StereoCamera camera(500, 500, 50, 40, 100, 80, 0.06);
+  cv::Mat labels = cv::Mat::zeros(80, 100, CV_8UC1);
+  cv::Mat disparity(80, 100, CV_32FC1, cv::Scalar(camera.disparityFromDepth(0.5)));
+  labels(cv::Rect(10, 40, 80, 1)).setTo(4);  // a row of pixels, x from -0.04 to +0.039 m
+  AttentionRegion region;
+  region.center = {0.02, 0, 0.5};
+  region.radius = 0.0101;
+  const auto centroids =
+      detectionCentroids(disparity, labels, camera, Pose::Identity(), region);
+  ASSERT_EQ(centroids.size(), 1u);
+  // x = (col - 50) * 0.5 / 500 in [0.0099, 0.0301]: columns 60..80 (21 pixels).
+  EXPECT_EQ(centroids[0].points, 21);
+  EXPECT_NEAR(centroids[0].position.x(), 0.02, 1e-12);
+  region.center = {1, 1, 1};
+  EXPECT_TRUE(detectionCentroids(disparity, labels, camera, Pose::Identity(), region).empty());
+}
+
+TEST(Centroids, RejectsMismatchedImages) {
+  const StereoCamera camera = StereoCamera::fieldDefault();
+  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_16UC1),
+                                  camera, Pose::Identity()),
+               Error);
+  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_64FC1), cv::Mat::zeros(4, 4, CV_16UC1),
+                                  camera, Pose::Identity()),
+               Error);
+}
+
+}  // namespace
+}  // namespace fvp

@@ -1,0 +1,47 @@
+#include <fvp/sizing/final_sizes.hpp>
+
+#include <gtest/gtest.h>
+
+namespace fvp {
+namespace {
+
+EllipseRow ellipse(int frame, int detection, double size_mm) {
+  EllipseRow row;
+  row.frame = frame;
+  row.detection = detection;
+  row.size_mm = size_mm;
+  return row;
+}
+
+TEST(FinalSizes, LargestOrMedianViewAndMeanPosition) {
+  const std::vector<AssociationRow> associations = {
+      {0, 1, 0}, {1, 1, 0}, {2, 2, 0}, {3, 1, 0},  // fruitlet 0: four views, one unsized
+      {0, 2, 1}, {1, 2, 1},                        // fruitlet 1
+      {2, 1, -1},                                  // dropped
+      {3, 2, 2}};                                  // fruitlet 2: no sized view
+  const std::vector<Eigen::Vector3d> positions = {{0, 0, 0}, {0.002, 0, 0}, {0.004, 0, 0},
+                                                  {0.006, 0, 0}, {0.1, 0, 0}, {0.1, 0.002, 0},
+                                                  {1, 1, 1},   {2, 2, 2}};
+  const std::vector<EllipseRow> ellipses = {ellipse(0, 1, 9.0), ellipse(1, 1, 10.5),
+                                            ellipse(2, 2, 9.8), ellipse(0, 2, 12.0),
+                                            ellipse(1, 2, 11.0), ellipse(2, 1, 30.0)};
+  const std::vector<SizeRow> largest = finalSizes(associations, positions, ellipses);
+  ASSERT_EQ(largest.size(), 2u);
+  EXPECT_EQ(largest[0].fruitlet, 0);
+  EXPECT_DOUBLE_EQ(largest[0].size_mm, 10.5);
+  EXPECT_EQ(largest[0].views, 3);
+  EXPECT_EQ(largest[0].frame, 1);
+  EXPECT_EQ(largest[0].detection, 1);
+  EXPECT_TRUE(largest[0].position.isApprox(Eigen::Vector3d(0.003, 0, 0)));  // all 4 associated
+  EXPECT_DOUBLE_EQ(largest[1].size_mm, 12.0);
+  EXPECT_TRUE(largest[1].position.isApprox(Eigen::Vector3d(0.1, 0.001, 0)));
+
+  const std::vector<SizeRow> median =
+      finalSizes(associations, positions, ellipses, SizeAggregate::Median);
+  EXPECT_DOUBLE_EQ(median[0].size_mm, 9.8);  // of 9.0, 9.8, 10.5
+  EXPECT_EQ(median[0].frame, 2);
+  EXPECT_DOUBLE_EQ(median[1].size_mm, 12.0);  // upper median of two
+}
+
+}  // namespace
+}  // namespace fvp
