@@ -5,6 +5,8 @@
 #include <fvp/sizing/centroids.hpp>
 #include <fvp/sizing/size_plot.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <utility>
 
@@ -70,6 +72,29 @@ fs::path SizingWorkspace::input(const std::string& name) const {
   if (fs::exists(output(name))) return output(name);
   if (fs::exists(capture_.file(name))) return capture_.file(name);
   throw Error(capture_.file(name), "no such table");
+}
+
+std::optional<fs::path> outputFolderFor(const fs::path& capture,
+                                        const std::optional<fs::path>& out,
+                                        bool several_captures) {
+  if (!out) return std::nullopt;
+  if (!several_captures) return *out;
+  fs::path name = capture.filename();
+  if (name.empty()) name = capture.parent_path().filename();  // "captures/a/"
+  return *out / name;
+}
+
+std::string describeMetrics(const Metrics& m) {
+  const auto number = [](double value, int decimals) {
+    if (!std::isfinite(value)) return std::string("n/a");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return std::string(text);
+  };
+  return "MP " + number(m.mp, 1) + "%  MAE " + number(m.mae_mm, 3) + " mm  MAPE " +
+         number(m.mape, 2) + "%  R2 " + number(m.r2, 3) + "  (ground truth " +
+         std::to_string(m.gt) + ", matched " + std::to_string(m.matched) + ", spurious " +
+         std::to_string(m.spurious) + ")";
 }
 
 std::vector<CentroidRow> computeCentroids(const CaptureFolder& capture, bool use_attention) {

@@ -49,6 +49,16 @@ class SizingWorkspace {
   std::filesystem::path out_;
 };
 
+/// Where a tool writes the tables of `capture` given its --out option: the
+/// capture itself without --out, `out` for a single capture, and
+/// out/<capture folder name> when several captures share one --out.
+std::optional<std::filesystem::path> outputFolderFor(
+    const std::filesystem::path& capture, const std::optional<std::filesystem::path>& out,
+    bool several_captures);
+
+/// One line summarising metrics: "MP 95.8%  MAE 0.613 mm  MAPE 6.17%  R2 0.907 (...)".
+std::string describeMetrics(const Metrics& metrics);
+
 /// Centroids of every detection of every frame that has a mask, a disparity
 /// and a pose (frame, detection ascending).
 std::vector<CentroidRow> computeCentroids(const CaptureFolder& capture, bool use_attention);

@@ -1,0 +1,46 @@
+// fvp-register: robust global registration of the fruitlet centroids of
+// capture folders (centroids.csv, then registration.csv).
+
+#include <fvp/sizing/pipeline.hpp>
+
+#include "cli.hpp"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-register", [&] {
+    fvp::cli::Args args("fvp-register", "CAPTURE... [options]",
+                        "Computes each detection's centroid (centroids.csv, when missing) and one\n"
+                        "translation offset per frame in its camera frame that aligns all frames'\n"
+                        "centroids (registration.csv): the all-pairs arctan-robust objective,\n"
+                        "solved by Ceres's bounded trust-region method, the frame with most\n"
+                        "centroids held fixed.");
+    args.positionals("CAPTURE...", 1, -1, "capture folders (poses, disparities, masks)")
+        .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
+        .option("bound", "0.01", "largest offset component, metres")
+        .option("scale", "0.007", "arctan loss scale on the distance, metres")
+        .option("max-iterations", "200", "trust-region iterations")
+        .flag("no-attention", "keep centroid points outside attention.yaml's region")
+        .flag("redo", "recompute centroids.csv even when it exists");
+    args.parse(argc, argv);
+    fvp::SizingOptions options;
+    options.use_attention = !args.has("no-attention");
+    options.registration.bound = args.number("bound");
+    options.registration.scale = args.number("scale");
+    options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
+    const std::optional<std::filesystem::path> out =
+        args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
+    const auto& folders = args.positional();
+    return fvp::cli::forEachFolder("fvp-register", folders, [&](const std::filesystem::path& folder) {
+      const fvp::SizingWorkspace ws(folder, fvp::outputFolderFor(folder, out, folders.size() > 1));
+      const std::vector<fvp::CentroidRow> centroids =
+          args.has("redo") ? fvp::writeCentroidsStep(ws, options) : fvp::ensureCentroids(ws, options);
+      const fvp::RegistrationResult result = fvp::writeRegistrationStep(ws, options);
+      std::cout << folder.string() << ": " << centroids.size() << " centroids in "
+                << result.offsets.size() << " frames, fixed frame " << result.fixed_frame
+                << ", cost " << result.initial_cost << " -> " << result.final_cost << " ("
+                << result.iterations << " iterations" << (result.converged ? "" : ", not converged")
+                << ")\n";
+    });
+  });
+}

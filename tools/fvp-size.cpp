@@ -1,0 +1,76 @@
+// fvp-size: ellipse fitting and final fruitlet sizes of capture folders
+// (ellipses.csv, sizes.csv), running the missing earlier sizing steps.
+
+#include <fvp/sizing/pipeline.hpp>
+
+#include "cli.hpp"
+
+#include <iostream>
+
+namespace {
+
+fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
+  fvp::SizingOptions options;
+  options.use_attention = !args.has("no-attention");
+  options.registration.bound = args.number("bound");
+  options.registration.scale = args.number("scale");
+  options.association.tau = args.number("tau");
+  options.association.min_cluster = static_cast<int>(args.integer("min-views"));
+  const std::string disparity = args.get("disparity");
+  if (disparity == "median")
+    options.ellipse.disparity = fvp::DisparityStatistic::Median;
+  else if (disparity == "max")
+    options.ellipse.disparity = fvp::DisparityStatistic::Maximum;
+  else
+    throw fvp::cli::UsageError("--disparity wants median or max, not '" + disparity + "'");
+  const std::string aggregate = args.get("final");
+  if (aggregate == "largest")
+    options.aggregate = fvp::SizeAggregate::Largest;
+  else if (aggregate == "median")
+    options.aggregate = fvp::SizeAggregate::Median;
+  else
+    throw fvp::cli::UsageError("--final wants largest or median, not '" + aggregate + "'");
+  options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels"));
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-size", [&] {
+    fvp::cli::Args args("fvp-size", "CAPTURE... [options]",
+                        "Sizes the fruitlets of capture folders: an ellipse fitted to the convex\n"
+                        "hull of each associated mask, size = baseline * minor axis / disparity\n"
+                        "(ellipses.csv), and each fruitlet's size over its views (sizes.csv).\n"
+                        "Runs the centroid, registration and association steps first when their\n"
+                        "tables are missing (or always, with --redo).");
+    args.positionals("CAPTURE...", 1, -1, "capture folders")
+        .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
+        .option("disparity", "median", "disparity of a mask: median or max")
+        .option("final", "largest", "size of a fruitlet over its views: largest or median")
+        .option("min-pixels", "5", "smallest mask sized, pixels")
+        .option("bound", "0.01", "registration: largest offset component, metres")
+        .option("scale", "0.007", "registration: arctan loss scale, metres")
+        .option("tau", "0.007", "association: edge distance threshold, metres")
+        .option("min-views", "3", "association: smallest cluster kept")
+        .flag("no-attention", "keep centroid points outside attention.yaml's region")
+        .flag("redo", "recompute every earlier step even when its table exists");
+    args.parse(argc, argv);
+    const fvp::SizingOptions options = parseOptions(args);
+    const std::optional<std::filesystem::path> out =
+        args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
+    const auto& folders = args.positional();
+    return fvp::cli::forEachFolder("fvp-size", folders, [&](const std::filesystem::path& folder) {
+      const fvp::SizingWorkspace ws(folder, fvp::outputFolderFor(folder, out, folders.size() > 1));
+      if (args.has("redo")) {
+        fvp::writeCentroidsStep(ws, options);
+        fvp::writeRegistrationStep(ws, options);
+        fvp::writeAssociationStep(ws, options);
+      }
+      const std::vector<fvp::SizeRow> sizes = fvp::writeSizingStep(ws, options);
+      std::cout << folder.string() << ": " << sizes.size() << " fruitlets sized";
+      for (const auto& s : sizes) std::cout << (&s == &sizes.front() ? ": " : ", ") << s.size_mm;
+      std::cout << (sizes.empty() ? "\n" : " mm\n");
+    });
+  });
+}
