@@ -2,9 +2,11 @@
 // Joint-space motion planning with OMPL (RRTConnect by default) under FCL
 // state validity, then path simplification and time parameterisation under the
 // joint velocity and acceleration limits. A failure is a status with a reason,
-// not an exception.
+// not an exception. Plans are repeatable: the same inputs and seed give the
+// same path (as long as the planner finishes within its time limit).
 
 #include <fvp/core/pose.hpp>
+#include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
 #include <fvp/robot/joints.hpp>
@@ -21,9 +23,9 @@ struct PlanOptions {
   std::string planner = "RRTConnect";
   double time_limit = 1.0;        // seconds of planning before giving up
   double check_resolution = 0.01; // largest joint step (rad, or m for the slider) between checked states
-  bool simplify = true;
-  double simplify_time = 0.2;     // seconds for shortcutting (only if simplify)
-  std::uint64_t seed = 0;         // the planner's state sampling is drawn from fvp::Rng(seed)
+  bool simplify = true;           // shortcut the path (greedy, then random shortcuts)
+  int simplify_attempts = 100;    // random shortcut attempts
+  std::uint64_t seed = 0;         // state sampling and shortcuts draw from fvp::Rng(seed)
   IkOptions ik;                   // for planToPose
 };
 
@@ -66,6 +68,10 @@ class MotionPlanner {
   /// True when every state along the straight segments of `path`, at steps of
   /// at most `resolution` per joint, is within limits and collision-free.
   bool pathValid(const std::vector<JointVector>& path, double resolution) const;
+  /// Shortens a valid path: keeps it valid at `resolution`, never longer in
+  /// travel time (greedy vertex skipping, then random shortcuts from `rng`).
+  std::vector<JointVector> shortcut(std::vector<JointVector> path, double resolution, int attempts,
+                                    Rng& rng) const;
 
  private:
   CollisionChecker checker_;
