@@ -4,10 +4,11 @@
 // (std::unordered_set), which dominates scan integration at 3 mm otherwise.
 // (Private header of the map module.)
 
-#include <octomap/OcTreeKey.h>
-
+#include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include <octomap/OcTreeKey.h>  // needs <cstdint> first
 
 namespace fvp::detail {
 

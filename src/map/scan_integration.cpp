@@ -132,9 +132,17 @@ std::pair<octomap::point3d, bool> rayEnd(const octomap::point3d& origin,
   return {origin + direction * static_cast<float>(max_range), false};
 }
 
+// GCC 12 at -O3 (SLP vectorisation) folds a double -> float -> double round
+// trip into the identity, which would silently turn OctoMap's float ray into a
+// double ray and break the equality with plain OctoMap trees. Rounding through
+// a volatile keeps the float.
+float roundToFloat(double x) {
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+
 octomap::point3d toPoint3d(const Eigen::Vector3d& v) {
-  return octomap::point3d(static_cast<float>(v.x()), static_cast<float>(v.y()),
-                          static_cast<float>(v.z()));
+  return octomap::point3d(roundToFloat(v.x()), roundToFloat(v.y()), roundToFloat(v.z()));
 }
 
 }  // namespace
