@@ -91,11 +91,18 @@ void addFramePair(ceres::Problem& problem, ceres::LossFunction* loss,
   }
 }
 
-ceres::Solver::Options solverOptions(const RegistrationOptions& options, int parameters) {
+ceres::Solver::Options solverOptions(const RegistrationOptions& options) {
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;  // the only Ceres minimiser with bounds
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = parameters <= 150 ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+  // Every pair of frames shares residuals, but each residual touches only two
+  // offsets: J is very tall and sparse, J^T J small. Sparse normal Cholesky is
+  // ~10x faster than dense QR at 30 frames.
+  const bool sparse = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ||
+                      ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE);
+  solver.linear_solver_type = sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_NORMAL_CHOLESKY;
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) && sparse)
+    solver.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = 1e-12;
   solver.gradient_tolerance = 1e-14;
@@ -159,7 +166,7 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
   if (parameters == 0) return result;
 
   ceres::Solver::Summary summary;
-  ceres::Solve(solverOptions(options, parameters), &problem, &summary);
+  ceres::Solve(solverOptions(options), &problem, &summary);
   if (summary.termination_type == ceres::FAILURE)
     throw Error("registration: Ceres failed: " + summary.message);
   result.initial_cost = summary.initial_cost;
