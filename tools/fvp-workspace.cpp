@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
     };
   fvp::WorkspaceStats stats;
   const fvp::WorkspaceTree tree = fvp::WorkspaceTree::build(model, options, &stats);
-  tree.save(output);
   if (!quiet) std::fprintf(stderr, "\n");
+  tree.save(output);
   std::printf("%s: %llu samples, %llu self-collision-free, %zu voxels of %.3f m, %.1f s\n",
               output.c_str(), static_cast<unsigned long long>(stats.samples),
               static_cast<unsigned long long>(stats.collision_free), stats.voxels, resolution,

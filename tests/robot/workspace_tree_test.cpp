@@ -103,5 +103,25 @@ TEST(WorkspaceTree, SavesAndLoadsBinaryTrees) {
   EXPECT_THROW(WorkspaceTree::load(path), Error);
 }
 
+TEST(WorkspaceTree, CommittedTreeMatchesTheUrdf) {
+  // data/robots/workspace.bt: fvp-workspace --samples 10000000 --resolution 0.02 --seed 0.
+  // If the URDF changes, this catches a stale tree.
+  const WorkspaceTree tree =
+      WorkspaceTree::load(std::string(FVP_SOURCE_DIR) + "/data/robots/workspace.bt");
+  EXPECT_DOUBLE_EQ(tree.resolution(), 0.02);
+  CollisionChecker checker(test::robot());
+  checker.setGroundPlane(std::nullopt);
+  Rng rng(31);
+  int tried = 0, in = 0;
+  while (tried < 2000) {
+    const JointVector q = test::robot().randomConfiguration(rng);
+    if (checker.selfCollision(q)) continue;
+    ++tried;
+    in += tree.containsInBase(test::cameraInBase(q).block<3, 1>(0, 3));
+  }
+  EXPECT_GT(in, 1860);  // about 97 % of fresh free positions are covered
+  EXPECT_FALSE(tree.containsInBase(Eigen::Vector3d(0.0, 1.6, 0.5)));
+}
+
 }  // namespace
 }  // namespace fvp
