@@ -1,0 +1,87 @@
+#include <fvp/core/error.hpp>
+#include <fvp/io/tables.hpp>
+#include <fvp/sizing/pipeline.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace fvp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("fvp_sizing_pipeline_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+TEST(Pipeline, OutputFolderForOneOrSeveralCaptures) {
+  EXPECT_FALSE(outputFolderFor("captures/a", std::nullopt, true));
+  EXPECT_EQ(*outputFolderFor("captures/a", fs::path("out"), false), fs::path("out"));
+  EXPECT_EQ(*outputFolderFor("captures/a", fs::path("out"), true), fs::path("out/a"));
+  EXPECT_EQ(*outputFolderFor("captures/b/", fs::path("out"), true), fs::path("out/b"));
+}
+
+TEST(Pipeline, InputsComeFromTheOutputFolderFirst) {
+  TempDir dir;
+  const fs::path capture = dir.path / "capture", out = dir.path / "out";
+  CaptureFolder::create(capture, StereoCamera::fieldDefault());
+  const SizingWorkspace ws(capture, out);
+  EXPECT_FALSE(ws.hasInput("sizes.csv"));
+  EXPECT_THROW(ws.input("sizes.csv"), Error);
+  writeSizes(capture / "sizes.csv", {});
+  EXPECT_EQ(ws.input("sizes.csv"), capture / "sizes.csv");
+  writeSizes(out / "sizes.csv", {});
+  EXPECT_EQ(ws.input("sizes.csv"), out / "sizes.csv");
+  EXPECT_EQ(ws.output("metrics.json"), out / "metrics.json");
+  EXPECT_THROW(SizingWorkspace(dir.path / "none"), Error);
+}
+
+// Two frames of one disc, the second camera moved 2 cm right: the centroid
+// step lifts both to the same world point and the registration keeps it.
+TEST(Pipeline, CentroidsAndRegistrationOfACaptureFolder) {
+  TempDir dir;
+  const StereoCamera camera(800, 800, 99.5, 79.5, 200, 160, 0.06);
+  CaptureFolder folder = CaptureFolder::create(dir.path / "c", camera);
+  const Eigen::Vector3d disc(0.01, 0, 0.4);
+  for (int frame = 0; frame < 2; ++frame) {
+    Pose pose = Pose::Identity();
+    pose.translation() = Eigen::Vector3d(0.02 * frame, 0, 0);
+    const Eigen::Vector2d centre = camera.project(pose.inverse() * disc);
+    cv::Mat labels = cv::Mat::zeros(160, 200, CV_16UC1);
+    cv::Mat disparity = cv::Mat::zeros(160, 200, CV_32FC1);
+    for (int row = 0; row < 160; ++row)
+      for (int col = 0; col < 200; ++col)
+        if (std::hypot(col - centre.x(), row - centre.y()) <= 10) {
+          labels.at<std::uint16_t>(row, col) = 1;
+          disparity.at<float>(row, col) = static_cast<float>(camera.disparityFromDepth(0.4));
+        }
+    folder.writePose(frame, pose);
+    folder.writeMask(frame, labels);
+    folder.writeDisparity(frame, disparity);
+  }
+  const SizingWorkspace ws(folder.root());
+  const SizingOptions options;
+  const std::vector<CentroidRow> centroids = ensureCentroids(ws, options);
+  ASSERT_EQ(centroids.size(), 2u);
+  for (const CentroidRow& c : centroids) EXPECT_LT((c.position - disc).norm(), 2e-4);
+  EXPECT_TRUE(fs::exists(folder.file("centroids.csv")));
+  const std::vector<RegistrationRow> registration = ensureRegistration(ws, options);
+  ASSERT_EQ(registration.size(), 2u);
+  for (const RegistrationRow& r : registration) EXPECT_LT(r.offset.norm(), 2e-4);
+  // Two frames are too few for a cluster (three views at least).
+  for (const AssociationRow& a : ensureAssociations(ws, options)) EXPECT_EQ(a.fruitlet, -1);
+  EXPECT_TRUE(ensureSizes(ws, options).empty());
+}
+
+}  // namespace
+}  // namespace fvp
