@@ -1,16 +1,15 @@
 // fvp-workspace: sample random joint configurations of the robot and write the
 // camera positions of the self-collision-free ones as a workspace tree (.bt).
 
-#include <fvp/robot/robot_model.hpp>
-#include <fvp/robot/workspace_tree.hpp>
-
-#include "cli.hpp"
-
 #include <chrono>
 #include <cstdio>
+#include <fvp/robot/robot_model.hpp>
+#include <fvp/robot/workspace_tree.hpp>
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "cli.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include <fvp/core/error.hpp>
-#include <fvp/robot/collision_checker.hpp>
-
 #include <fcl/fcl.h>
 #include <fcl/geometry/octree/octree.h>
 #include <octomap/OcTree.h>
+
+#include <fvp/core/error.hpp>
+#include <fvp/robot/collision_checker.hpp>
 
 namespace fvp {
 namespace {
@@ -38,9 +38,9 @@ struct CollisionChecker::Impl {
 
   const RobotModel* model = nullptr;
   std::vector<Part> parts;
-  std::vector<std::pair<int, int>> link_pairs;      // self-collision link pairs
+  std::vector<std::pair<int, int>> link_pairs;                  // self-collision link pairs
   std::vector<std::pair<std::size_t, std::size_t>> part_pairs;  // the same as part indices
-  std::vector<std::size_t> ground_parts;            // parts not on the root rigid body
+  std::vector<std::size_t> ground_parts;                        // parts not on the root rigid body
 
   std::shared_ptr<const octomap::OcTree> octree;
   double occupied_probability = 0.6;
@@ -151,7 +151,8 @@ struct CollisionChecker::Impl {
     if (!ground_object) return -1;
     pose(q);
     for (const std::size_t i : ground_parts)
-      if (parts[i].object->getAABB().min_.z() <= *ground && collide(*parts[i].object, *ground_object))
+      if (parts[i].object->getAABB().min_.z() <= *ground &&
+          collide(*parts[i].object, *ground_object))
         return static_cast<long>(i);
     return -1;
   }

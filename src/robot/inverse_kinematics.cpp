@@ -1,9 +1,8 @@
+#include <algorithm>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
-
-#include <algorithm>
-#include <cmath>
 
 namespace fvp {
 namespace {
@@ -78,9 +77,8 @@ std::vector<JointVector> InverseKinematics::solveAll(const Pose& camera, const J
   const JointVector speed = model_.velocityLimits();
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i = 0; i < solutions.size(); ++i)
-    order.emplace_back(travelTime(current, solutions[i], speed) +
-                           1e-6 * (current - solutions[i]).norm(),
-                       i);
+    order.emplace_back(
+        travelTime(current, solutions[i], speed) + 1e-6 * (current - solutions[i]).norm(), i);
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<JointVector> sorted;

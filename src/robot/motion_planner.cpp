@@ -1,7 +1,3 @@
-#include <fvp/core/error.hpp>
-#include <fvp/core/rng.hpp>
-#include <fvp/robot/motion_planner.hpp>
-
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -19,6 +15,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/robot/motion_planner.hpp>
 #include <mutex>
 #include <sstream>
 
@@ -113,12 +112,18 @@ PlanResult failure(PlanStatus status, const std::string& reason, Clock::time_poi
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartInvalid: return "start invalid";
-    case PlanStatus::kGoalInvalid: return "goal outside joint limits";
-    case PlanStatus::kGoalUnreachable: return "goal unreachable";
-    case PlanStatus::kGoalInCollision: return "goal in collision";
-    case PlanStatus::kNoPath: return "no path within the time limit";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartInvalid:
+      return "start invalid";
+    case PlanStatus::kGoalInvalid:
+      return "goal outside joint limits";
+    case PlanStatus::kGoalUnreachable:
+      return "goal unreachable";
+    case PlanStatus::kGoalInCollision:
+      return "goal in collision";
+    case PlanStatus::kNoPath:
+      return "no path within the time limit";
   }
   return "unknown";
 }
@@ -138,7 +143,8 @@ bool MotionPlanner::pathValid(const std::vector<JointVector>& path, double resol
   if (!valid(path.front())) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const JointVector delta = path[i] - path[i - 1];
-    const int steps = std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / resolution)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / resolution)));
     for (int k = 1; k <= steps; ++k)
       if (!valid(path[i - 1] + delta * (static_cast<double>(k) / steps))) return false;
   }
@@ -148,7 +154,9 @@ bool MotionPlanner::pathValid(const std::vector<JointVector>& path, double resol
 std::vector<JointVector> MotionPlanner::shortcut(std::vector<JointVector> path, double resolution,
                                                  int attempts, Rng& rng) const {
   const JointVector speed = checker_.model().velocityLimits();
-  const auto cost = [&](const JointVector& a, const JointVector& b) { return travelTime(a, b, speed); };
+  const auto cost = [&](const JointVector& a, const JointVector& b) {
+    return travelTime(a, b, speed);
+  };
   // Greedy: from each kept waypoint jump to the farthest one in straight reach.
   const auto greedy = [&](const std::vector<JointVector>& in) {
     std::vector<JointVector> out{in.front()};
@@ -190,15 +198,19 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
   const auto began = Clock::now();
   const RobotModel& model = checker_.model();
   if (!model.withinLimits(start))
-    return failure(PlanStatus::kStartInvalid, "start " + describe(start) + " is outside the joint limits", began);
+    return failure(PlanStatus::kStartInvalid,
+                   "start " + describe(start) + " is outside the joint limits", began);
   if (const auto contact = checker_.firstContact(start))
     return failure(PlanStatus::kStartInvalid,
-                   "start is in collision (" + contact->first + " with " + contact->second + ")", began);
+                   "start is in collision (" + contact->first + " with " + contact->second + ")",
+                   began);
   if (!model.withinLimits(goal))
-    return failure(PlanStatus::kGoalInvalid, "goal " + describe(goal) + " is outside the joint limits", began);
+    return failure(PlanStatus::kGoalInvalid,
+                   "goal " + describe(goal) + " is outside the joint limits", began);
   if (const auto contact = checker_.firstContact(goal))
     return failure(PlanStatus::kGoalInCollision,
-                   "goal is in collision (" + contact->first + " with " + contact->second + ")", began);
+                   "goal is in collision (" + contact->first + " with " + contact->second + ")",
+                   began);
 
   std::vector<JointVector> waypoints;
   if (pathValid({start, goal}, options.check_resolution)) {
@@ -223,8 +235,8 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
     });
     // OMPL's resolution is a fraction of the space's extent, measured along
     // the straight line: a Euclidean step <= check_resolution bounds every joint's step.
-    setup.getSpaceInformation()->setStateValidityCheckingResolution(
-        options.check_resolution / space->getMaximumExtent());
+    setup.getSpaceInformation()->setStateValidityCheckingResolution(options.check_resolution /
+                                                                    space->getMaximumExtent());
     setup.setPlanner(makePlanner(options.planner, setup.getSpaceInformation()));
     ob::ScopedState<> from(space), to(space);
     for (int i = 0; i < kRobotDof; ++i) {

@@ -1,12 +1,11 @@
-#include <fvp/core/error.hpp>
-#include <fvp/robot/robot_model.hpp>
-
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <fvp/core/error.hpp>
+#include <fvp/robot/robot_model.hpp>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -30,7 +29,8 @@ CollisionShape toShape(const urdf::Collision& collision, const std::string& link
   CollisionShape shape;
   shape.origin = toPose(collision.origin);
   const urdf::Geometry* geometry = collision.geometry.get();
-  if (geometry == nullptr) throw Error(what, "link '" + link + "' has a collision without geometry");
+  if (geometry == nullptr)
+    throw Error(what, "link '" + link + "' has a collision without geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(*geometry);
@@ -51,7 +51,8 @@ CollisionShape toShape(const urdf::Collision& collision, const std::string& link
       break;
     }
     default:
-      throw Error(what, "link '" + link + "': only box, cylinder and sphere collisions are supported");
+      throw Error(what,
+                  "link '" + link + "': only box, cylinder and sphere collisions are supported");
   }
   if (!(shape.size.maxCoeff() > 0.0) || shape.size.minCoeff() < 0.0)
     throw Error(what, "link '" + link + "' has a collision shape of non-positive size");
@@ -88,7 +89,8 @@ class RobotModelBuilder {
       out.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
       if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC) {
         if (!joint->limits) throw Error(what, "joint '" + joint->name + "' has no <limit>");
-        if (out.axis.norm() < 1e-12) throw Error(what, "joint '" + joint->name + "' has a zero axis");
+        if (out.axis.norm() < 1e-12)
+          throw Error(what, "joint '" + joint->name + "' has a zero axis");
         out.axis.normalize();
         RobotJoint actuated;
         actuated.name = joint->name;
@@ -129,8 +131,7 @@ class RobotModelBuilder {
     for (int link = model.camera_link_; link >= 0; link = model.links_[link].parent)
       if (model.links_[link].joint >= 0) chain.push_back(model.links_[link].joint);
     std::reverse(chain.begin(), chain.end());
-    if (chain.size() != static_cast<std::size_t>(kRobotDof) ||
-        model.joints_.size() != chain.size())
+    if (chain.size() != static_cast<std::size_t>(kRobotDof) || model.joints_.size() != chain.size())
       throw Error(what, "expected exactly " + std::to_string(kRobotDof) +
                             " moving joints, all on the chain to '" + options.camera_link +
                             "' (found " + std::to_string(chain.size()) + " on it, " +
@@ -271,7 +272,8 @@ JointVector RobotModel::accelerationLimits() const {
 
 void RobotModel::setAccelerationLimits(const JointVector& limits) {
   if (!(limits.minCoeff() > 0.0)) throw Error("acceleration limits must be positive");
-  for (int i = 0; i < kRobotDof; ++i) joints_[static_cast<std::size_t>(i)].max_acceleration = limits[i];
+  for (int i = 0; i < kRobotDof; ++i)
+    joints_[static_cast<std::size_t>(i)].max_acceleration = limits[i];
 }
 
 bool RobotModel::withinLimits(const JointVector& q, double tolerance) const {

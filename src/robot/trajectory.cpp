@@ -1,8 +1,7 @@
-#include <fvp/core/error.hpp>
-#include <fvp/robot/trajectory.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/robot/trajectory.hpp>
 
 namespace fvp {
 

@@ -1,11 +1,10 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <fvp/robot/ur5_ik.hpp>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <sstream>
 
 namespace fvp {
@@ -104,8 +103,7 @@ std::vector<ArmJoints> ur5InverseKinematics(const Pose& target, const Ur5Geometr
     for (const double sign : {1.0, -1.0}) {
       const double q5 = sign * std::acos(c5);
       const double s5 = std::sin(q5);
-      const double q6 =
-          std::abs(s5) < 1e-12 ? q6_hint : std::atan2(-z1.y() / s5, z1.x() / s5);
+      const double q6 = std::abs(s5) < 1e-12 ? q6_hint : std::atan2(-z1.y() / s5, z1.x() / s5);
       solvePlanar(target, q1, q5, q6, g, solutions);
       if (c5 == 1.0 || c5 == -1.0) break;  // q5 = 0 or pi: the two signs coincide
     }
@@ -125,7 +123,8 @@ void Ur5Geometry::verify(const RobotModel& model) const {
   std::vector<int> arm_joints;
   int link = model.flangeLink();
   for (; link >= 0 && link != model.armBaseLink(); link = model.links()[link].parent)
-    if (model.links()[link].joint >= 0) arm_joints.insert(arm_joints.begin(), model.links()[link].joint);
+    if (model.links()[link].joint >= 0)
+      arm_joints.insert(arm_joints.begin(), model.links()[link].joint);
   if (link != model.armBaseLink()) fail("flange link is not below the arm base link");
   if (arm_joints != std::vector<int>{1, 2, 3, 4, 5, 6})
     fail("the flange must be moved by the six revolute joints after the slider");

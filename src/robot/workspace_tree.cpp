@@ -1,13 +1,12 @@
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/workspace_tree.hpp>
-
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <fstream>
 #include <thread>
 #include <unordered_set>
 #include <vector>
@@ -44,7 +43,8 @@ WorkspaceTree WorkspaceTree::build(const RobotModel& robot, const WorkspaceOptio
 
   const std::uint64_t chunks = (options.samples + kChunk - 1) / kChunk;
   unsigned threads = options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::uint64_t>(chunks, 1))));
+  threads = std::max(
+      1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::uint64_t>(chunks, 1))));
   const Rng root(options.seed);
   const octomap::OcTree& keys = *workspace.tree_;  // coordToKey only: read-only, shared
 

@@ -1,19 +1,17 @@
 // Robot speed: IK, collision checks and plans are in the planner's loop (every
 // candidate viewpoint that reaches the top of the utility heap is IK-solved and
 // planned to), so their cost is part of the two-minute time budget.
+#include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
 #include <fvp/robot/motion_planner.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <fvp/robot/ur5_ik.hpp>
-
-#include <octomap/OcTree.h>
-
-#include <benchmark/benchmark.h>
-
-#include <cstdlib>
-#include <filesystem>
 
 namespace {
 
@@ -72,7 +70,8 @@ void BM_Ur5AnalyticIk(benchmark::State& state) {
   for (const auto& q : freeConfigurations(256))
     targets.push_back(fvp::ur5ForwardKinematics(q.tail<6>()));
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(fvp::ur5InverseKinematics(targets[i++ % targets.size()]));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(fvp::ur5InverseKinematics(targets[i++ % targets.size()]));
   state.SetLabel("all solutions (up to 8) of the arm alone");
 }
 BENCHMARK(BM_Ur5AnalyticIk);
@@ -84,7 +83,8 @@ void BM_CameraIkSliderSearch(benchmark::State& state) {
   fvp::IkOptions options;
   options.check_collisions = false;
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(ik.solveAll(targets[i++ % targets.size()], ready(0), options));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ik.solveAll(targets[i++ % targets.size()], ready(0), options));
   state.SetLabel("41 slider positions + current, sorted, no collision checks");
 }
 BENCHMARK(BM_CameraIkSliderSearch);
@@ -98,7 +98,9 @@ void BM_CameraIkNearestCollisionFree(benchmark::State& state) {
   std::vector<fvp::Pose> targets;
   for (int k = 0; k < 64; ++k) {
     const Eigen::Vector3d at(rng.uniform(-0.5, 0.5), 0.8, rng.uniform(0.5, 1.0));
-    const Eigen::Vector3d eye = at + Eigen::Vector3d(rng.uniform(-0.2, 0.2), -rng.uniform(0.35, 0.5), rng.uniform(-0.2, 0.2));
+    const Eigen::Vector3d eye =
+        at +
+        Eigen::Vector3d(rng.uniform(-0.2, 0.2), -rng.uniform(0.35, 0.5), rng.uniform(-0.2, 0.2));
     targets.push_back(fvp::lookAt(eye, at));
   }
   std::size_t i = 0, ok = 0, n = 0;
@@ -106,7 +108,8 @@ void BM_CameraIkNearestCollisionFree(benchmark::State& state) {
     ok += ik.solve(targets[i++ % targets.size()], ready(0), &checker).ok();
     ++n;
   }
-  state.SetLabel("canopy map, " + std::to_string(100 * ok / std::max<std::size_t>(n, 1)) + "% solved");
+  state.SetLabel("canopy map, " + std::to_string(100 * ok / std::max<std::size_t>(n, 1)) +
+                 "% solved");
 }
 BENCHMARK(BM_CameraIkNearestCollisionFree)->Unit(benchmark::kMicrosecond);
 
@@ -117,8 +120,10 @@ void BM_SelfCollisionCheck(benchmark::State& state) {
   std::vector<fvp::JointVector> configs;
   for (int k = 0; k < 1024; ++k) configs.push_back(robot().randomConfiguration(rng));
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(checker.selfCollision(configs[i++ % configs.size()]));
-  state.SetLabel("uniform random joints, " + std::to_string(checker.selfPairs().size()) + " link pairs");
+  for (auto _ : state)
+    benchmark::DoNotOptimize(checker.selfCollision(configs[i++ % configs.size()]));
+  state.SetLabel("uniform random joints, " + std::to_string(checker.selfPairs().size()) +
+                 " link pairs");
 }
 BENCHMARK(BM_SelfCollisionCheck);
 
@@ -176,7 +181,8 @@ void BM_PlanToViewpointCanopy(benchmark::State& state) {
   int ok = 0, n = 0;
   double duration = 0.0;
   for (auto _ : state) {
-    const fvp::PlanResult result = planner.planToPose(start, targets[i++ % targets.size()], options);
+    const fvp::PlanResult result =
+        planner.planToPose(start, targets[i++ % targets.size()], options);
     if (result.ok()) {
       ++ok;
       duration += result.duration();

@@ -1,13 +1,11 @@
-#include "test_support.hpp"
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
+#include <cmath>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 
-#include <octomap/OcTree.h>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
+#include "test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -99,14 +97,16 @@ TEST(CollisionChecker, OccupiedVoxelsAreObstaclesUnknownAndFreeAreNot) {
   const RobotModel& model = test::robot();
   CollisionChecker checker(model);
   const Eigen::Vector3d camera = model.cameraPose(ready()).translation();
-  auto tree = boxTree(camera - Eigen::Vector3d::Constant(0.05), camera + Eigen::Vector3d::Constant(0.05));
+  auto tree =
+      boxTree(camera - Eigen::Vector3d::Constant(0.05), camera + Eigen::Vector3d::Constant(0.05));
   checker.setEnvironment(tree);
   ASSERT_TRUE(checker.hasEnvironment());
   const auto contact = checker.firstContact(ready());
   ASSERT_TRUE(contact.has_value());
   EXPECT_EQ(contact->second, "environment");
   // A box 1.2 m above the camera, out of the arm's way: free.
-  checker.setEnvironment(boxTree(camera + Eigen::Vector3d(0, 0, 1.2), camera + Eigen::Vector3d(0.1, 0.1, 1.3)));
+  checker.setEnvironment(
+      boxTree(camera + Eigen::Vector3d(0, 0, 1.2), camera + Eigen::Vector3d(0.1, 0.1, 1.3)));
   EXPECT_FALSE(checker.inCollision(ready()));
   // Voxels at p = 0.55 (unknown for planning) are not obstacles, p = 0.7 are.
   auto uncertain = std::make_shared<octomap::OcTree>(0.02);
@@ -121,7 +121,8 @@ TEST(CollisionChecker, OccupiedVoxelsAreObstaclesUnknownAndFreeAreNot) {
 }
 
 // Distance from a point to a collision primitive (0 inside), analytically.
-double distanceToShape(const Eigen::Vector3d& point, const CollisionShape& shape, const Pose& link) {
+double distanceToShape(const Eigen::Vector3d& point, const CollisionShape& shape,
+                       const Pose& link) {
   const Eigen::Vector3d p = (link * shape.origin).inverse() * point;
   switch (shape.type) {
     case CollisionShape::Type::kBox:
@@ -147,11 +148,14 @@ TEST(CollisionChecker, SingleVoxelAgreesWithAnalyticPointDistances) {
     const JointVector q = model.randomConfiguration(rng);
     const std::vector<Pose> poses = model.linkPoses(q);
     // A voxel near a random link: either inside it or a little way off.
-    const std::size_t link = static_cast<std::size_t>(rng.integer(1, static_cast<std::int64_t>(poses.size()) - 1));
-    const Eigen::Vector3d point = poses[link].translation() + rng.unitVector() * rng.uniform(0.0, 0.15);
+    const std::size_t link =
+        static_cast<std::size_t>(rng.integer(1, static_cast<std::int64_t>(poses.size()) - 1));
+    const Eigen::Vector3d point =
+        poses[link].translation() + rng.unitVector() * rng.uniform(0.0, 0.15);
     auto tree = std::make_shared<octomap::OcTree>(resolution);
     tree->updateNode(point.x(), point.y(), point.z(), true);
-    const octomap::point3d centre = tree->keyToCoord(tree->coordToKey(point.x(), point.y(), point.z()));
+    const octomap::point3d centre =
+        tree->keyToCoord(tree->coordToKey(point.x(), point.y(), point.z()));
     const Eigen::Vector3d c(centre.x(), centre.y(), centre.z());
     double nearest = INFINITY;
     for (std::size_t l = 0; l < poses.size(); ++l)
@@ -174,7 +178,8 @@ TEST(CollisionChecker, CopiesAreIndependent) {
   const RobotModel& model = test::robot();
   CollisionChecker original(model);
   const Eigen::Vector3d camera = model.cameraPose(ready()).translation();
-  original.setEnvironment(boxTree(camera - Eigen::Vector3d::Constant(0.04), camera + Eigen::Vector3d::Constant(0.04)));
+  original.setEnvironment(
+      boxTree(camera - Eigen::Vector3d::Constant(0.04), camera + Eigen::Vector3d::Constant(0.04)));
   CollisionChecker copy(original);
   EXPECT_TRUE(copy.environmentCollision(ready()));
   copy.setEnvironment(nullptr);

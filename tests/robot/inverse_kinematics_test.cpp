@@ -1,16 +1,15 @@
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
 #include <fvp/robot/ur5_ik.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -20,7 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 // Largest joint difference modulo 2 pi.
 double angularGap(const ArmJoints& a, const ArmJoints& b) {
   double worst = 0.0;
-  for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * kPi)));
+  for (int i = 0; i < 6; ++i)
+    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * kPi)));
   return worst;
 }
 
@@ -50,7 +50,8 @@ TEST(Ur5Ik, RoundTripOverTenThousandRandomConfigurations) {
       full.tail<6>() = s;
       const Pose reached = model.linkPoseInBase(full, model.armBaseLink()).inverse() *
                            model.linkPoseInBase(full, model.flangeLink());
-      worst_position = std::max(worst_position, (reached.translation() - target.translation()).norm());
+      worst_position =
+          std::max(worst_position, (reached.translation() - target.translation()).norm());
       worst_rotation = std::max(worst_rotation, rotationDistance(reached, target));
       best = std::min(best, angularGap(s, arm));
     }
@@ -104,7 +105,8 @@ TEST(InverseKinematics, CameraRoundTripWithSliderOverTenThousandConfigurations) 
     for (const JointVector& s : solutions) {
       ASSERT_TRUE(model.withinLimits(s));
       const Pose reached = model.cameraPose(s);
-      worst_position = std::max(worst_position, (reached.translation() - camera.translation()).norm());
+      worst_position =
+          std::max(worst_position, (reached.translation() - camera.translation()).norm());
       worst_rotation = std::max(worst_rotation, rotationDistance(reached, camera));
       // Each angle is the 2*pi-equivalent nearest the given joints, so the
       // original comes back exactly, not just modulo 2*pi.
@@ -137,7 +139,8 @@ TEST(InverseKinematics, SliderSearchReachesPosesTheFixedSliderCannot) {
   const JointVector speed = model.velocityLimits();
   for (std::size_t i = 1; i < all.size(); ++i)
     EXPECT_LE(travelTime(current, all[i - 1], speed), travelTime(current, all[i], speed) + 1e-6);
-  EXPECT_NEAR(travelTime(current, result.joints, speed), travelTime(current, all.front(), speed), 1e-9);
+  EXPECT_NEAR(travelTime(current, result.joints, speed), travelTime(current, all.front(), speed),
+              1e-9);
 }
 
 TEST(InverseKinematics, ChoosesTheNearestCollisionFreeSolution) {
@@ -157,7 +160,8 @@ TEST(InverseKinematics, ChoosesTheNearestCollisionFreeSolution) {
   ASSERT_TRUE(result.ok()) << result.reason;
   double best = INFINITY;
   for (const JointVector& q : ik.solveAll(goal, current))
-    if (!checker.inCollision(q)) best = std::min(best, travelTime(current, q, model.velocityLimits()));
+    if (!checker.inCollision(q))
+      best = std::min(best, travelTime(current, q, model.velocityLimits()));
   EXPECT_NEAR(travelTime(current, result.joints, model.velocityLimits()), best, 1e-9);
   EXPECT_FALSE(checker.inCollision(result.joints));
 }

@@ -1,15 +1,12 @@
-#include "test_support.hpp"
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
+#include <cmath>
 #include <fvp/core/error.hpp>
-
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/motion_planner.hpp>
 
-#include <octomap/OcTree.h>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
+#include "test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -73,8 +70,9 @@ TEST_F(MotionPlannerTest, PlansAroundAnObstacleAndThePathRechecksFree) {
   for (double t = 0.0; t <= result.duration(); t += 0.01) {
     const JointVector q = result.trajectory.position(t);
     ASSERT_FALSE(recheck.inCollision(q)) << "t = " << t;
-    EXPECT_TRUE((result.trajectory.velocity(t).cwiseAbs().array() <=
-                 model.velocityLimits().array() + 1e-9).all());
+    EXPECT_TRUE(
+        (result.trajectory.velocity(t).cwiseAbs().array() <= model.velocityLimits().array() + 1e-9)
+            .all());
   }
 }
 
@@ -104,7 +102,8 @@ TEST_F(MotionPlannerTest, FailuresComeBackAsStatusesWithReasons) {
   const MotionPlanner planner(checker_);
   const JointVector start = ready(-kPi / 2);
   // A pose 3 m away: no IK solution.
-  const PlanResult far = planner.planToPose(start, lookAt(Eigen::Vector3d(3, 3, 1), Eigen::Vector3d(4, 3, 1)));
+  const PlanResult far =
+      planner.planToPose(start, lookAt(Eigen::Vector3d(3, 3, 1), Eigen::Vector3d(4, 3, 1)));
   EXPECT_EQ(far.status, PlanStatus::kGoalUnreachable);
   EXPECT_FALSE(far.reason.empty());
   EXPECT_TRUE(far.trajectory.empty());

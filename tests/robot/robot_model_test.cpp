@@ -1,14 +1,13 @@
-#include "test_support.hpp"
-
-#include <fvp/core/error.hpp>
-#include <fvp/core/rng.hpp>
-#include <fvp/robot/robot_model.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <fvp/core/error.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/robot/robot_model.hpp>
 #include <sstream>
+
+#include "test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -18,8 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 TEST(RobotModel, LoadsTheSliderAndSixArmJointsInChainOrder) {
   const RobotModel& model = test::robot();
   ASSERT_EQ(model.joints().size(), 7u);
-  const char* names[] = {"slider_joint",  "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                         "wrist_1_joint", "wrist_2_joint",      "wrist_3_joint"};
+  const char* names[] = {"slider_joint", "shoulder_pan_joint", "shoulder_lift_joint",
+                         "elbow_joint",  "wrist_1_joint",      "wrist_2_joint",
+                         "wrist_3_joint"};
   for (int i = 0; i < 7; ++i) EXPECT_EQ(model.joints()[i].name, names[i]);
   EXPECT_TRUE(model.joints()[0].prismatic);
   EXPECT_NEAR(model.joints()[0].upper - model.joints()[0].lower, 1.0, 1e-12);  // ~1 m of travel
@@ -62,8 +62,10 @@ TEST(RobotModel, CameraPoseInTheWorldMatchesTheDhChainAndBasePose) {
     const JointVector q = model.randomConfiguration(rng);
     const Pose camera = model.cameraPose(q);
     const Eigen::Matrix4d expected = base.matrix() * test::cameraInBase(q);
-    worst_position = std::max(worst_position, (camera.translation() - expected.block<3, 1>(0, 3)).norm());
-    worst_rotation = std::max(worst_rotation, (camera.linear() - expected.block<3, 3>(0, 0)).cwiseAbs().maxCoeff());
+    worst_position =
+        std::max(worst_position, (camera.translation() - expected.block<3, 1>(0, 3)).norm());
+    worst_rotation = std::max(worst_rotation,
+                              (camera.linear() - expected.block<3, 3>(0, 0)).cwiseAbs().maxCoeff());
     // linkPoses agrees with cameraPose.
     if (trial % 100 == 0) {
       EXPECT_LT((model.linkPoses(q)[model.cameraLink()].matrix() - camera.matrix()).norm(), 1e-12);

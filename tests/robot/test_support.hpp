@@ -3,16 +3,16 @@
 // the robot written straight from the UR5's DH table (DESIGN.md section 3) and
 // the URDF's documented mounting offsets, not from fvp's kinematics code.
 
-#include <fvp/robot/robot_model.hpp>
-
 #include <Eigen/Dense>
-
 #include <cmath>
+#include <fvp/robot/robot_model.hpp>
 #include <string>
 
 namespace fvp::test {
 
-inline std::string urdfPath() { return std::string(FVP_SOURCE_DIR) + "/data/robots/ur5_slider.urdf"; }
+inline std::string urdfPath() {
+  return std::string(FVP_SOURCE_DIR) + "/data/robots/ur5_slider.urdf";
+}
 
 inline const RobotModel& robot() {
   static const RobotModel model = RobotModel::load(urdfPath());

@@ -1,9 +1,8 @@
-#include <fvp/core/error.hpp>
-#include <fvp/robot/trajectory.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/robot/trajectory.hpp>
 
 namespace fvp {
 namespace {
@@ -20,7 +19,8 @@ JointVector along(int joint, double value) {
 
 TEST(Trajectory, TriangularProfileWhenCruiseSpeedIsNeverReached) {
   // pi rad at 180 deg/s and pi rad/s^2: accelerate 1 s, decelerate 1 s.
-  const auto t = Trajectory::fromPath({JointVector::Zero(), along(2, kPi)}, limits(kPi), limits(kPi));
+  const auto t =
+      Trajectory::fromPath({JointVector::Zero(), along(2, kPi)}, limits(kPi), limits(kPi));
   EXPECT_NEAR(t.duration(), 2.0, 1e-12);
   EXPECT_NEAR(t.position(1.0)[2], kPi / 2, 1e-12);
   EXPECT_NEAR(t.velocity(1.0)[2], kPi, 1e-12);
@@ -30,7 +30,8 @@ TEST(Trajectory, TriangularProfileWhenCruiseSpeedIsNeverReached) {
 
 TEST(Trajectory, TrapezoidalProfileWithCruise) {
   // 2 pi rad: 1 s ramp up (pi/2 rad), 1 s cruise at pi rad/s (pi rad), 1 s ramp down.
-  const auto t = Trajectory::fromPath({JointVector::Zero(), along(1, 2 * kPi)}, limits(kPi), limits(kPi));
+  const auto t =
+      Trajectory::fromPath({JointVector::Zero(), along(1, 2 * kPi)}, limits(kPi), limits(kPi));
   EXPECT_NEAR(t.duration(), 3.0, 1e-12);
   EXPECT_NEAR(t.position(1.0)[1], kPi / 2, 1e-12);
   EXPECT_NEAR(t.position(2.0)[1], 3 * kPi / 2, 1e-12);
@@ -58,8 +59,8 @@ TEST(Trajectory, JointsMoveTogetherAndTheSlowestSetsTheTime) {
 }
 
 TEST(Trajectory, RestsAtEveryWaypointAndIsContinuous) {
-  const std::vector<JointVector> path = {JointVector::Zero(), along(1, 1.0), along(1, 1.0) + along(2, -0.5),
-                                         along(2, -0.5)};
+  const std::vector<JointVector> path = {JointVector::Zero(), along(1, 1.0),
+                                         along(1, 1.0) + along(2, -0.5), along(2, -0.5)};
   const auto t = Trajectory::fromPath(path, limits(kPi), limits(2.0));
   ASSERT_EQ(t.times().size(), 4u);
   for (std::size_t i = 0; i < path.size(); ++i) {

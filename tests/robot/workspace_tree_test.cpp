@@ -1,13 +1,12 @@
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/workspace_tree.hpp>
 
-#include <gtest/gtest.h>
-
-#include <filesystem>
+#include "test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -47,7 +46,8 @@ TEST(WorkspaceTree, HoldsExactlyTheCameraPositionsOfFreeSamples) {
   const Rng root(options.seed);
   for (std::uint64_t chunk = 0; chunk * 16384 < options.samples; ++chunk) {
     Rng rng = root.fork(chunk);
-    for (std::uint64_t i = chunk * 16384; i < std::min<std::uint64_t>(options.samples, (chunk + 1) * 16384); ++i) {
+    for (std::uint64_t i = chunk * 16384;
+         i < std::min<std::uint64_t>(options.samples, (chunk + 1) * 16384); ++i) {
       const JointVector q = test::robot().randomConfiguration(rng);
       if (checker.selfCollision(q)) continue;
       ++free;
@@ -84,7 +84,7 @@ TEST(WorkspaceTree, MembershipFollowsReachAndBasePose) {
   EXPECT_GT(in, 180);  // 60k samples at 5 cm cover about 60 % of the free positions
   EXPECT_EQ(placed_in, in);
   for (const Eigen::Vector3d& far : {Eigen::Vector3d(0.0, 1.6, 0.5), Eigen::Vector3d(0.0, 0.0, 1.5),
-                                    Eigen::Vector3d(2.0, 0.0, 0.2)}) {
+                                     Eigen::Vector3d(2.0, 0.0, 0.2)}) {
     EXPECT_FALSE(tree.containsInBase(far));
     EXPECT_FALSE(placed.contains(base * far));
   }

@@ -10,7 +10,6 @@
 
 #include <fvp/robot/joints.hpp>
 #include <fvp/robot/robot_model.hpp>
-
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,7 +52,9 @@ class CollisionChecker {
 
   bool selfCollision(const JointVector& q) const;
   bool environmentCollision(const JointVector& q) const;  // octree and ground
-  bool inCollision(const JointVector& q) const { return selfCollision(q) || environmentCollision(q); }
+  bool inCollision(const JointVector& q) const {
+    return selfCollision(q) || environmentCollision(q);
+  }
   /// The first contact found (self first, then ground, then octree), if any.
   std::optional<Contact> firstContact(const JointVector& q) const;
 

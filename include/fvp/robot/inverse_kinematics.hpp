@@ -7,7 +7,6 @@
 #include <fvp/robot/joints.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <fvp/robot/ur5_ik.hpp>
-
 #include <string>
 #include <vector>
 
@@ -26,9 +25,9 @@ struct IkOptions {
 struct IkResult {
   enum class Status { kOk, kUnreachable, kInCollision };
   Status status = Status::kUnreachable;
-  std::string reason;       // empty when ok
+  std::string reason;  // empty when ok
   JointVector joints = JointVector::Zero();
-  int solutions = 0;        // kinematic solutions found within limits
+  int solutions = 0;  // kinematic solutions found within limits
   int rejected_in_collision = 0;
   bool ok() const { return status == Status::kOk; }
 };

@@ -5,6 +5,7 @@
 // not an exception. Plans are repeatable: the same inputs and seed give the
 // same path (as long as the planner finishes within its time limit).
 
+#include <cstdint>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
@@ -12,8 +13,6 @@
 #include <fvp/robot/joints.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <fvp/robot/trajectory.hpp>
-
-#include <cstdint>
 #include <string>
 
 namespace fvp {
@@ -21,12 +20,13 @@ namespace fvp {
 struct PlanOptions {
   /// OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, BKPIECE1, LBKPIECE1, EST, SBL.
   std::string planner = "RRTConnect";
-  double time_limit = 1.0;        // seconds of planning before giving up
-  double check_resolution = 0.01; // largest joint step (rad, or m for the slider) between checked states
-  bool simplify = true;           // shortcut the path (greedy, then random shortcuts)
-  int simplify_attempts = 100;    // random shortcut attempts
-  std::uint64_t seed = 0;         // state sampling and shortcuts draw from fvp::Rng(seed)
-  IkOptions ik;                   // for planToPose
+  double time_limit = 1.0;  // seconds of planning before giving up
+  double check_resolution =
+      0.01;              // largest joint step (rad, or m for the slider) between checked states
+  bool simplify = true;  // shortcut the path (greedy, then random shortcuts)
+  int simplify_attempts = 100;  // random shortcut attempts
+  std::uint64_t seed = 0;       // state sampling and shortcuts draw from fvp::Rng(seed)
+  IkOptions ik;                 // for planToPose
 };
 
 enum class PlanStatus {
@@ -41,10 +41,10 @@ const char* toString(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string reason;            // one line, empty when ok
-  Trajectory trajectory;         // empty unless ok
+  std::string reason;     // one line, empty when ok
+  Trajectory trajectory;  // empty unless ok
   JointVector goal = JointVector::Zero();
-  double planning_seconds = 0.0; // wall time spent, IK included
+  double planning_seconds = 0.0;  // wall time spent, IK included
   bool ok() const { return status == PlanStatus::kOk; }
   /// Execution time of the trajectory, seconds (0 unless ok).
   double duration() const { return trajectory.duration(); }

@@ -7,11 +7,10 @@
 // The robot is placed in the world by its base pose (world <- slider base
 // link), so the same model serves any placement in front of a tree.
 
+#include <filesystem>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/joints.hpp>
-
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,9 +20,9 @@ namespace fvp {
 struct RobotJoint {
   std::string name;
   bool prismatic = false;
-  double lower = 0.0, upper = 0.0;   // position limits, m or rad
-  double max_velocity = 0.0;         // m/s or rad/s (URDF <limit velocity>)
-  double max_acceleration = 0.0;     // m/s^2 or rad/s^2 (URDF has none: see LoadOptions)
+  double lower = 0.0, upper = 0.0;  // position limits, m or rad
+  double max_velocity = 0.0;        // m/s or rad/s (URDF <limit velocity>)
+  double max_acceleration = 0.0;    // m/s^2 or rad/s^2 (URDF has none: see LoadOptions)
 };
 
 /// A collision primitive in its link's frame.
@@ -39,11 +38,11 @@ struct CollisionShape {
 /// A link of the kinematic tree. Links are stored parents first.
 struct RobotLink {
   std::string name;
-  int parent = -1;                      // index into links(), -1 for the root
-  Pose joint_origin = Pose::Identity(); // parent link <- joint frame at zero position
-  int joint = -1;                       // index into joints() moving this link, -1 = fixed
+  int parent = -1;                       // index into links(), -1 for the root
+  Pose joint_origin = Pose::Identity();  // parent link <- joint frame at zero position
+  int joint = -1;                        // index into joints() moving this link, -1 = fixed
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // joint axis in the joint frame
-  std::vector<CollisionShape> shapes;   // collision geometry in this link's frame
+  std::vector<CollisionShape> shapes;               // collision geometry in this link's frame
 };
 
 class RobotModel {
@@ -51,8 +50,8 @@ class RobotModel {
   /// Link names the model looks for, and what URDF does not hold.
   struct LoadOptions {
     std::string camera_link = "camera_left_optical_frame";
-    std::string arm_base_link = "base_link";  // UR5 DH frame 0
-    std::string flange_link = "tool0";        // UR5 DH frame 6
+    std::string arm_base_link = "base_link";           // UR5 DH frame 0
+    std::string flange_link = "tool0";                 // UR5 DH frame 6
     double revolute_acceleration = 3.141592653589793;  // rad/s^2 for every revolute joint
     double prismatic_acceleration = 1.0;               // m/s^2 for the slider
   };

@@ -6,7 +6,6 @@
 // acceleration limits hold throughout.
 
 #include <fvp/robot/joints.hpp>
-
 #include <vector>
 
 namespace fvp {

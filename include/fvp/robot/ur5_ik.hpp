@@ -5,7 +5,6 @@
 
 #include <fvp/core/pose.hpp>
 #include <fvp/robot/joints.hpp>
-
 #include <vector>
 
 namespace fvp {

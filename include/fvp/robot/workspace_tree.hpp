@@ -5,14 +5,13 @@
 // so one tree serves every base pose; queries take world points through the
 // tree's base pose. A viewpoint outside the tree is discarded by the planner.
 
-#include <fvp/core/pose.hpp>
-#include <fvp/robot/robot_model.hpp>
-
 #include <octomap/OcTree.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <fvp/core/pose.hpp>
+#include <fvp/robot/robot_model.hpp>
 #include <memory>
 
 namespace fvp {
@@ -21,7 +20,7 @@ struct WorkspaceOptions {
   std::uint64_t samples = 10'000'000;
   double resolution = 0.02;  // voxel edge, metres
   std::uint64_t seed = 0;
-  unsigned threads = 0;      // 0 = std::thread::hardware_concurrency()
+  unsigned threads = 0;  // 0 = std::thread::hardware_concurrency()
   /// Called now and then from the calling thread with samples done so far.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
 };
