@@ -39,12 +39,26 @@ std::uint32_t mixKey(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uin
 }
 
 double falloff(double distance) {
-  return distance <= kExposureDistance ? 1.0 : std::pow(kExposureDistance / distance, 4.0);
+  if (distance <= kExposureDistance) return 1.0;
+  const double r = kExposureDistance / distance;
+  return (r * r) * (r * r);
 }
+
+// A small inline generator for per-pixel noise (seeded from fvp::Rng per
+// row, so the noise is deterministic whatever the thread count).
+struct PixelNoise {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+};
 
 // Approximately standard normal from one 64-bit draw (Irwin-Hall of four
 // 16-bit uniforms): cheap enough for every pixel channel.
-float fastNormal(Rng& rng) {
+float fastNormal(PixelNoise& rng) {
   const std::uint64_t x = rng.next();
   const float sum = float(x & 0xffff) + float((x >> 16) & 0xffff) + float((x >> 32) & 0xffff) +
                     float(x >> 48);
@@ -73,13 +87,25 @@ struct Renderer::Impl {
         tag(tagPattern(scene.tag.family, scene.tag.id)),
         world_to_tag(scene.tag.pose.inverse()) {}
 
+  struct Hit {
+    unsigned instance, geometry, primitive;
+    float t;
+    Vector3d normal;  // geometric, unnormalised
+  };
+  /// Traces one ray and shades what it hits.
   Sample shade(const Vector3d& origin, const Vector3d& dir, const Vector3d& light) const;
+  Sample shadeHit(const Hit& hit, const Vector3d& origin, const Vector3d& dir,
+                  const Vector3d& light) const;
+  /// The primary rays of a 4x4 pixel tile as one coherent Embree packet.
+  void traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light, int u0,
+                 int v0, Sample* samples) const;
   void renderImage(const StereoCamera& camera, const Pose& pose, const Vector3d& light,
                    const RenderOptions& options, int threads, std::uint64_t noise_seed, int side,
                    cv::Mat& image, StereoFrame* truth) const;
 
   Scene scene;
   EmbreeScene embree;
+  mutable std::vector<Sample> buffer;  // reused between frames (no page faults)
   TagPattern tag;
   Pose world_to_tag;
 };
@@ -100,29 +126,35 @@ Sample Renderer::Impl::shade(const Vector3d& origin, const Vector3d& dir,
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree.top(), &context, &rh);
-  Sample s;
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return s;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Sample{};
+  return shadeHit({rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
+                   Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z)},
+                  origin, dir, light);
+}
 
-  const unsigned instance = rh.hit.instID[0];
-  const GeometryInfo& info = embree.info(instance, rh.hit.geomID);
+Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Vector3d& dir,
+                                const Vector3d& light) const {
+  Sample s;
+  const unsigned instance = hit.instance;
+  const GeometryInfo& info = embree.info(instance, hit.geometry);
   const int group = embree.group(instance);
-  const Vector3d p = origin + double(rh.ray.tfar) * dir;
+  const Vector3d p = origin + double(hit.t) * dir;
   // Texture lives in the rest frame, so it moves with a cluster in the wind.
   const Vector3d rest = group == kStatic ? p : Vector3d(p - embree.wind()[group]);
   const Vector3f r = rest.cast<float>();
-  const Vector3d n = Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
+  const Vector3d n = hit.normal.normalized();
   const Vector3d to_light = light - p;
   const double distance = to_light.norm();
   const double cosine = std::abs(n.dot(to_light) / distance);
   const double lambert = 0.1 + 0.9 * cosine;
   const float gain = float(falloff(distance));
 
-  unsigned object = rh.hit.primID;
+  unsigned object = hit.primitive;
   unsigned sub = 0;
   Vector3f albedo = Vector3f::Zero();
   switch (info.kind) {
     case PartKind::Bark:
-      if (info.pedicel[rh.hit.primID])
+      if (info.pedicel[hit.primitive])
         albedo = Vector3f(0.24f, 0.40f, 0.12f) *
                  (0.8f + 0.4f * solidTexture(r.x(), r.y(), r.z(), 0.001f)) * float(lambert);
       else
@@ -130,14 +162,14 @@ Sample Renderer::Impl::shade(const Vector3d& origin, const Vector3d& dir,
                  (0.55f + 0.9f * solidTexture(r.x(), r.y(), r.z(), 0.002f)) * float(lambert);
       break;
     case PartKind::Leaf: {
-      object = rh.hit.primID / kTrianglesPerLeaf;
+      object = hit.primitive / kTrianglesPerLeaf;
       const Leaf& leaf = scene.leaves[info.objects[object]];
       albedo = Vector3f(0.20f, 0.42f, 0.10f) * float(leaf.shade) *
                (0.7f + 0.6f * solidTexture(r.x(), r.y(), r.z(), 0.003f)) * float(lambert);
       break;
     }
     case PartKind::Fruitlet: {
-      const Fruitlet& f = scene.fruitlets[info.objects[rh.hit.primID]];
+      const Fruitlet& f = scene.fruitlets[info.objects[hit.primitive]];
       const auto& rgb = palette()[f.color].rgb;
       // Uniform scaling of the palette colour keeps its hue and saturation
       // exactly; shading and texture change only the brightness, mildly.
@@ -159,9 +191,56 @@ Sample Renderer::Impl::shade(const Vector3d& origin, const Vector3d& dir,
     }
   }
   s.rgb = albedo * gain;
-  s.key = mixKey(instance, rh.hit.geomID, object, sub);
-  s.depth = rh.ray.tfar;  // ray parameter; converted to z by the caller
+  s.key = mixKey(instance, hit.geometry, object, sub);
+  s.depth = hit.t;  // ray parameter; converted to z by the caller
   return s;
+}
+
+void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose,
+                               const Vector3d& light, int u0, int v0, Sample* samples) const {
+  const int W = camera.width(), H = camera.height();
+  const Eigen::Matrix3d R = pose.linear();
+  const Vector3d origin = pose.translation();
+  RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  double norms[16];
+  Vector3d dirs[16];
+  for (int k = 0; k < 16; ++k) {
+    const int u = u0 + (k & 3), v = v0 + (k >> 2);
+    valid[k] = u < W && v < H ? -1 : 0;
+    const Vector3d d((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
+    norms[k] = d.norm();
+    dirs[k] = R * (d / norms[k]);
+    rh.ray.org_x[k] = float(origin.x());
+    rh.ray.org_y[k] = float(origin.y());
+    rh.ray.org_z[k] = float(origin.z());
+    rh.ray.dir_x[k] = float(dirs[k].x());
+    rh.ray.dir_y[k] = float(dirs[k].y());
+    rh.ray.dir_z[k] = float(dirs[k].z());
+    rh.ray.tnear[k] = 0.0f;
+    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    rh.ray.mask[k] = 0xffffffffu;
+    rh.ray.flags[k] = 0;
+    rh.ray.time[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, embree.top(), &context, &rh);
+  for (int k = 0; k < 16; ++k) {
+    if (!valid[k]) continue;
+    const int u = u0 + (k & 3), v = v0 + (k >> 2);
+    Sample s;
+    if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) {
+      s = shadeHit({rh.hit.instID[0][k], rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k],
+                    Vector3d(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k])},
+                   origin, dirs[k], light);
+      s.depth = float(double(s.depth) / norms[k]);  // ray length -> z
+    }
+    samples[std::size_t(v) * W + u] = s;
+  }
 }
 
 void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
@@ -174,33 +253,33 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
   auto direction = [&](double u, double v) {
     return Vector3d((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
   };
-  std::vector<Sample> samples(std::size_t(W) * H);
-  parallelRows(H, threads, [&](int v) {
-    for (int u = 0; u < W; ++u) {
-      const Vector3d d = direction(u, v);
-      const double norm = d.norm();
-      Sample s = shade(origin, R * (d / norm), light);
-      s.depth = s.key ? float(double(s.depth) / norm) : 0.0f;  // ray length -> z
-      samples[std::size_t(v) * W + u] = s;
-    }
+  std::vector<Sample>& samples = buffer;
+  samples.resize(std::size_t(W) * H);
+  const int tile_rows = (H + 3) / 4;
+  parallelRows(tile_rows, threads, [&](int row) {
+    for (int u0 = 0; u0 < W; u0 += 4) traceTile(camera, pose, light, u0, 4 * row, samples.data());
   });
   if (truth) {
     truth->depth = cv::Mat(H, W, CV_32FC1);
     truth->disparity = cv::Mat(H, W, CV_32FC1);
     truth->instances = cv::Mat(H, W, CV_16UC1);
     const double fb = camera.fx() * camera.baseline();
-    for (int v = 0; v < H; ++v)
+    parallelRows(H, threads, [&](int v) {
+      auto* depth = truth->depth.ptr<float>(v);
+      auto* disparity = truth->disparity.ptr<float>(v);
+      auto* instances = truth->instances.ptr<std::uint16_t>(v);
       for (int u = 0; u < W; ++u) {
         const Sample& s = samples[std::size_t(v) * W + u];
-        truth->depth.at<float>(v, u) = s.depth;
-        truth->disparity.at<float>(v, u) = s.depth > 0 ? float(fb / s.depth) : 0.0f;
-        truth->instances.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(s.fruitlet + 1);
+        depth[u] = s.depth;
+        disparity[u] = s.depth > 0 ? float(fb / s.depth) : 0.0f;
+        instances[u] = static_cast<std::uint16_t>(s.fruitlet + 1);
       }
+    });
   }
   image = cv::Mat(H, W, CV_8UC3);
   const Rng noise_base(noise_seed);
   parallelRows(H, threads, [&](int v) {
-    Rng noise = noise_base.fork(std::uint64_t(side) * H + v);
+    PixelNoise noise{noise_base.fork(std::uint64_t(side) * H + v).next()};
     auto* out = image.ptr<cv::Vec3b>(v);
     for (int u = 0; u < W; ++u) {
       const Sample& s = samples[std::size_t(v) * W + u];
@@ -219,7 +298,7 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
       for (int c = 0; c < 3; ++c) {
         float value = rgb[c] * 255.0f;
         if (options.noise) value += float(options.noise_sigma) * fastNormal(noise);
-        out[u][2 - c] = static_cast<unsigned char>(std::clamp(std::lround(value), 0L, 255L));
+        out[u][2 - c] = static_cast<unsigned char>(std::clamp(value, 0.0f, 255.0f) + 0.5f);
       }
     }
   });

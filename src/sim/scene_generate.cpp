@@ -96,6 +96,7 @@ class TreeBuilder {
     for (const Branch& b : branches_)
       if (b.lateral) addSpurs(b);
     placeClusters();
+    keepTargetLinesOfSightClear();
     for (Spur& s : spurs_)
       if (!s.used) addRosette(s, params, kStatic);
     for (const Branch& b : branches_)
@@ -277,13 +278,20 @@ class TreeBuilder {
           if (local.cwiseQuotient(inflated).squaredNorm() < 1.0) return false;
         }
     }
+    for (const Tube& tube : clear_tubes_) {
+      if (distanceToSegment(leaf.base, tube.a, tube.b) > leaf.length + tube.radius) continue;
+      for (double t = 0; t <= 1.0001; t += 1.0 / 16)
+        for (double s = -1.0; s <= 1.0001; s += 0.25)
+          if (distanceToSegment(leafPoint(leaf, f, t, s), tube.a, tube.b) < tube.radius)
+            return false;
+    }
     if (tag_placed_) {
       const Pose world_to_tag = scene_.tag.pose.inverse();
       const double half = 0.5 * 1.25 * scene_.tag.size_m + 0.01;
       for (double t = 0; t <= 1.0001; t += 0.125)
         for (double s : {-1.0, 0.0, 1.0}) {
           const Vector3d q = world_to_tag * leafPoint(leaf, f, t, s);
-          if (std::abs(q.x()) < half && std::abs(q.y()) < half && q.z() > -0.01 && q.z() < 0.3)
+          if (std::abs(q.x()) < half && std::abs(q.y()) < half && q.z() > -0.01 && q.z() < 0.4)
             return false;
         }
     }
@@ -458,7 +466,13 @@ class TreeBuilder {
     for (std::size_t i = 0; i < spurs_.size(); ++i) {
       const double d = (spurs_[i].tip - *target).norm();
       if (spurs_[i].used) continue;
-      (d > 0.07 && d < 0.28 ? near : far).push_back(int(i));
+      // Neighbours beside or behind the target, not between it and the robot.
+      const bool beside = spurs_[i].tip.y() > target->y() - 0.03;
+      if (d > 0.07 && d < 0.28) {
+        if (beside) near.push_back(int(i));
+      } else if (d >= 0.28) {
+        far.push_back(int(i));
+      }
     }
     addSome(near, static_cast<int>(rng_.integer(2, 4)));
     addSome(far, static_cast<int>(rng_.integer(3, 6)));
@@ -475,6 +489,30 @@ class TreeBuilder {
       for (const Cluster& c : scene_.clusters)
         crowded = crowded || (c.spur - s.tip).norm() < 0.06;
       if (!crowded && addCluster(s)) ++added;
+    }
+  }
+
+  // Lines of sight from some target fruitlets toward the frontal view (see
+  // frontalView()) that no leaf may cross: all of them with low foliage, two
+  // thirds with medium, one third (at least one) with high. So the first,
+  // frontal image always sees part of the target, and dense foliage hides the
+  // rest partly.
+  void keepTargetLinesOfSightClear() {
+    const Cluster& target = scene_.clusters[scene_.target_cluster];
+    const int n = static_cast<int>(target.fruitlets.size());
+    int clear = n;
+    if (scene_.foliage == Foliage::Medium) clear = (2 * n + 2) / 3;
+    if (scene_.foliage == Foliage::High) clear = std::max(1, n / 3);
+    std::vector<int> ids = target.fruitlets;
+    for (int i = n - 1; i > 0; --i) std::swap(ids[i], ids[rng_.integer(0, i)]);
+    const Vector3d camera = target.center(scene_.fruitlets) - 0.35 * Vector3d::UnitY();
+    for (int i = 0; i < clear; ++i) {
+      const Fruitlet& f = scene_.fruitlets[ids[i]];
+      Tube tube;
+      tube.a = f.center;
+      tube.b = camera + 0.01 * (f.center - camera).normalized();
+      tube.radius = f.radii.maxCoeff() + 0.002;
+      clear_tubes_.push_back(tube);
     }
   }
 
@@ -508,16 +546,23 @@ class TreeBuilder {
       }
       if (clearance > 0.01) break;
     }
-    Eigen::Quaterniond q(best_pose.linear());
-    q = Eigen::Quaterniond(quantize(q.w()), quantize(q.x()), quantize(q.y()), quantize(q.z()));
-    scene_.tag.pose = makePose(quantize(best_pose.translation()), q);
+    // A pose whose file form (canonical quaternion) reads back to itself.
+    Pose pose = best_pose;
+    pose.translation() = quantize(best_pose.translation());
+    for (int i = 0; i < 10; ++i) {
+      const Eigen::Quaterniond q = canonicalQuaternion(pose);
+      pose = makePose(pose.translation(), q);
+      if (canonicalQuaternion(pose).coeffs() == q.coeffs()) break;
+    }
+    scene_.tag.pose = pose;
     tag_placed_ = true;
     Segment string;
     string.a = scene_.tag.pose * Vector3d(0, half, -0.0005);
     string.b = string.a + Vector3d(0, 0, 0.12);
     string.radius_a = string.radius_b = 0.0004;
     scene_.segments.push_back(string);
-    // Leaves grown before the tag must not cover it either.
+    // Leaves grown before the tag (and the target's spur rosette) must keep
+    // clear of it and of the lines of sight too.
     std::vector<Leaf> kept;
     for (const Leaf& leaf : scene_.leaves)
       if (leafIsClear(leaf)) kept.push_back(leaf);
@@ -571,6 +616,11 @@ class TreeBuilder {
   std::vector<Branch> branches_;
   std::vector<Spur> spurs_;
   bool tag_placed_ = false;
+  struct Tube {
+    Vector3d a, b;
+    double radius;
+  };
+  std::vector<Tube> clear_tubes_;
 };
 
 }  // namespace

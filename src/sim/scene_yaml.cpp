@@ -6,6 +6,7 @@
 #include <fvp/core/yaml.hpp>
 #include <fvp/sim/scene.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -31,6 +32,17 @@ std::string quat(const Eigen::Quaterniond& q) {
   return "{w: " + num(q.w()) + ", x: " + num(q.x()) + ", y: " + num(q.y()) + ", z: " +
          num(q.z()) + "}";
 }
+
+}  // namespace
+
+Eigen::Quaterniond canonicalQuaternion(const Pose& pose) {
+  Eigen::Quaterniond q(pose.linear());
+  if (q.w() < 0) q.coeffs() *= -1;
+  auto round9 = [](double v) { return std::round(v * 1e9) / 1e9; };
+  return Eigen::Quaterniond(round9(q.w()), round9(q.x()), round9(q.y()), round9(q.z()));
+}
+
+namespace {
 
 std::string list(std::initializer_list<double> values) {
   std::string text = "[";
@@ -115,7 +127,7 @@ std::string sceneToYaml(const Scene& scene) {
   out << "foliage: " << toString(scene.foliage) << "\n";
   out << "seed: " << scene.seed << "\n";
   out << "target_cluster: " << scene.target_cluster << "\n";
-  const Eigen::Quaterniond tq(scene.tag.pose.linear());
+  const Eigen::Quaterniond tq = canonicalQuaternion(scene.tag.pose);
   out << "tag: {family: " << scene.tag.family << ", id: " << scene.tag.id
       << ", size_m: " << num(scene.tag.size_m)
       << ", translation: " << vec(scene.tag.pose.translation()) << ", quaternion: " << quat(tq)

@@ -122,6 +122,11 @@ Scene readScene(const std::filesystem::path& file);
 void writeScene(const std::filesystem::path& file, const Scene& scene);
 std::string sceneToYaml(const Scene& scene);
 
+/// The rotation of `pose` as the scene file writes it: w >= 0, components
+/// rounded to 1e-9. Generated tag poses are fixed points (their canonical
+/// quaternion gives back the same pose), so a scene file reads back exactly.
+Eigen::Quaterniond canonicalQuaternion(const Pose& pose);
+
 /// ground_truth.yaml content: the target cluster's fruitlets and the tag.
 GroundTruth groundTruth(const Scene& scene);
 
