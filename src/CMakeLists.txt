@@ -34,6 +34,16 @@ fvp_add_module(planning
   PUBLIC fvp::map fvp::robot fvp::perception fvp::sim fvp::sizing
   PRIVATE yaml-cpp Threads::Threads
   FIND octomap OpenCV)
+# Where findDataFile looks for configs/ and robots/: the source tree, then the
+# installed share/fvp (both also overridable at run time by $FVP_DATA_DIR).
+if(TARGET fvp_planning)
+  get_target_property(_fvp_planning_type fvp_planning TYPE)
+  if(NOT _fvp_planning_type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_definitions(fvp_planning PRIVATE
+      FVP_PLANNING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+      FVP_PLANNING_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/fvp")
+  endif()
+endif()
 # The Table I experiment harness (fvp-experiment).
 fvp_add_module(experiment
   PUBLIC fvp::planning fvp::sizing

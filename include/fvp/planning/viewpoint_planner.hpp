@@ -1,0 +1,77 @@
+#pragma once
+// One planner variant's proposals: each round samples candidates (ROI
+// frontier targets and Fibonacci caps for FVP, Zaenker's random ROI sampling
+// for RVP, a partial sphere around the Attention Region for RS and EDS),
+// drops those outside the workspace tree, and scores them (IG, cost,
+// utility). The caller pushes a round into a UtilityHeap and tries the
+// candidates in order with IK and motion planning (runSession does).
+
+#include <fvp/core/attention_region.hpp>
+#include <fvp/core/pose.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/core/stereo_camera.hpp>
+#include <fvp/map/dual_map.hpp>
+#include <fvp/planning/candidate.hpp>
+#include <fvp/planning/planner_config.hpp>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace fvp {
+
+class WorkspaceTree;
+
+struct ProposalRound {
+  std::vector<Candidate> candidates;  // in the workspace, scored
+  std::size_t sampled = 0;            // before the workspace filter
+  std::size_t targets = 0;            // ROI frontier targets found (ROI samplers)
+  bool fallback = false;              // sampled around the Attention Region: no frontier
+  bool exhausted = false;             // EDS: every viewpoint of its sphere has been tried
+  double sampling_seconds = 0;        // wall time: frontiers, sampling, workspace filter
+  double gain_seconds = 0;            // wall time: IG and utility
+};
+
+class ViewpointPlanner {
+ public:
+  /// `robot_side`: direction from the scene toward the robot; every partial
+  /// sphere is centred on it (made unit here; must not be zero).
+  ViewpointPlanner(PlannerConfig config, const AttentionRegion& attention,
+                   const Eigen::Vector3d& robot_side, std::uint64_t seed);
+
+  /// One sampling round at the current camera pose. `workspace` may be null
+  /// (no filter). `fallback` forces sampling around the Attention Region for
+  /// the ROI samplers (as when no ROI frontier exists). IG rays are cast on
+  /// `threads` threads (0 = all cores).
+  ProposalRound propose(const DualMap& map, const StereoCamera& camera, const Pose& current,
+                        const WorkspaceTree* workspace, unsigned threads = 1,
+                        bool fallback = false);
+
+  /// Tells the planner how a round ended: the executed candidate, or none when
+  /// every candidate tried failed (EDS then moves past them all).
+  void roundFinished(const std::optional<Candidate>& executed);
+
+  /// Utility threshold in effect: the config's for IG variants, -infinity for
+  /// RS and EDS (every candidate is tried, in sampling order).
+  double threshold() const;
+
+  const PlannerConfig& config() const { return config_; }
+  const Eigen::Vector3d& robotSide() const { return robot_side_; }
+
+ private:
+  std::vector<Candidate> sample(const DualMap& map, ProposalRound& round, bool fallback);
+  void score(const DualMap& map, const StereoCamera& camera, const Pose& current,
+             unsigned threads, std::vector<Candidate>& candidates) const;
+
+  PlannerConfig config_;
+  AttentionRegion attention_;
+  Eigen::Vector3d robot_side_;
+  Rng rng_;
+  std::vector<Candidate> even_sphere_;  // EDS sequence
+  std::size_t next_even_ = 0;           // EDS: next index to visit
+};
+
+}  // namespace fvp

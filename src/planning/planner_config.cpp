@@ -1,0 +1,242 @@
+#include <fvp/core/error.hpp>
+#include <fvp/core/yaml.hpp>
+#include <fvp/planning/planner_config.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace fvp {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+template <typename T>
+void read(const YAML::Node& node, const char* key, T& value, const std::filesystem::path& what) {
+  value = optional<T>(node, key, value, what);
+}
+
+void requirePositive(double value, const char* key, const std::filesystem::path& what) {
+  if (!(value > 0)) throw Error(what, std::string("'") + key + "' must be positive");
+}
+
+void readMap(const YAML::Node& node, MapConfig& map, const std::filesystem::path& what) {
+  if (!node) return;
+  if (node["mode"]) {
+    try {
+      map.mode = parseMapMode(required<std::string>(node, "mode", what));
+    } catch (const Error& e) {
+      throw Error(what, e.problem());
+    }
+  }
+  read(node, "coarse_resolution", map.coarse_resolution, what);
+  read(node, "fine_resolution", map.fine_resolution, what);
+  read(node, "max_range", map.max_range, what);
+  requirePositive(map.coarse_resolution, "coarse_resolution", what);
+  requirePositive(map.fine_resolution, "fine_resolution", what);
+}
+
+void readSampling(const YAML::Node& node, SamplingConfig& s, const std::filesystem::path& what) {
+  if (!node) return;
+  read(node, "sensor_distance", s.sensor_distance, what);
+  read(node, "min_distance", s.min_distance, what);
+  read(node, "max_distance", s.max_distance, what);
+  double half_angle_deg = s.cap_half_angle / kDegree;
+  read(node, "cap_half_angle_deg", half_angle_deg, what);
+  s.cap_half_angle = half_angle_deg * kDegree;
+  read(node, "points_per_target", s.points_per_target, what);
+  read(node, "max_targets", s.max_targets, what);
+  read(node, "fallback_points", s.fallback_points, what);
+  read(node, "random_candidates", s.random_candidates, what);
+  read(node, "sphere_distance", s.sphere_distance, what);
+  read(node, "sphere_points", s.sphere_points, what);
+  requirePositive(s.sensor_distance, "sensor_distance", what);
+  requirePositive(s.min_distance, "min_distance", what);
+  requirePositive(s.sphere_distance, "sphere_distance", what);
+  if (s.max_distance < s.min_distance) throw Error(what, "'max_distance' is below 'min_distance'");
+  if (!(half_angle_deg > 0 && half_angle_deg <= 180))
+    throw Error(what, "'cap_half_angle_deg' must be in (0, 180]");
+}
+
+void readGain(const YAML::Node& node, GainConfig& g, const std::filesystem::path& what) {
+  if (!node) return;
+  read(node, "rays_x", g.rays_x, what);
+  read(node, "rays_y", g.rays_y, what);
+  read(node, "max_range", g.max_range, what);
+  if (g.rays_x < 1 || g.rays_y < 1) throw Error(what, "'rays_x' and 'rays_y' must be >= 1");
+  requirePositive(g.max_range, "gain max_range", what);
+}
+
+PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what) {
+  if (!root.IsMap()) throw Error(what, "a planner config must be a YAML map");
+  PlannerConfig c;
+  c.name = required<std::string>(root, "name", what);
+  c.description = optional<std::string>(root, "description", "", what);
+  try {
+    c.sampler = parseSampler(required<std::string>(root, "sampler", what));
+    c.gain_kind = parseGain(optional<std::string>(root, "information_gain",
+                                                  gainName(c.gain_kind), what));
+  } catch (const Error& e) {
+    throw Error(what, e.problem());
+  }
+  readMap(root["map"], c.map, what);
+  readSampling(root["sampling"], c.sampling, what);
+  readGain(root["gain"], c.gain, what);
+  if (const YAML::Node u = root["utility"]) {
+    read(u, "alpha", c.alpha, what);
+    read(u, "threshold", c.threshold, what);
+  }
+  if (const YAML::Node m = root["motion"]) read(m, "max_attempts", c.max_attempts, what);
+  if (c.max_attempts < 1) throw Error(what, "'max_attempts' must be >= 1");
+  const bool roi = c.sampler == SamplerKind::RoiFibonacci || c.sampler == SamplerKind::RoiRandom;
+  if (roi && !c.usesGain()) throw Error(what, "an ROI sampler needs an information_gain");
+  return c;
+}
+
+std::filesystem::path sourceDataDir() {
+#ifdef FVP_PLANNING_SOURCE_DATA_DIR
+  return FVP_PLANNING_SOURCE_DATA_DIR;
+#else
+  return {};
+#endif
+}
+
+std::filesystem::path installDataDir() {
+#ifdef FVP_PLANNING_INSTALL_DATA_DIR
+  return FVP_PLANNING_INSTALL_DATA_DIR;
+#else
+  return {};
+#endif
+}
+
+}  // namespace
+
+const char* samplerName(SamplerKind kind) {
+  switch (kind) {
+    case SamplerKind::RoiFibonacci: return "roi_fibonacci";
+    case SamplerKind::RoiRandom: return "roi_random";
+    case SamplerKind::RandomSphere: return "random_sphere";
+    case SamplerKind::EvenSphere: return "even_sphere";
+  }
+  return "?";
+}
+
+SamplerKind parseSampler(const std::string& name) {
+  for (SamplerKind k : {SamplerKind::RoiFibonacci, SamplerKind::RoiRandom,
+                        SamplerKind::RandomSphere, SamplerKind::EvenSphere})
+    if (name == samplerName(k)) return k;
+  throw Error("unknown sampler '" + name +
+              "' (roi_fibonacci, roi_random, random_sphere, even_sphere)");
+}
+
+const char* gainName(GainKind kind) {
+  switch (kind) {
+    case GainKind::Attention: return "attention";
+    case GainKind::Unknown: return "unknown";
+    case GainKind::None: return "none";
+  }
+  return "?";
+}
+
+GainKind parseGain(const std::string& name) {
+  for (GainKind k : {GainKind::Attention, GainKind::Unknown, GainKind::None})
+    if (name == gainName(k)) return k;
+  throw Error("unknown information_gain '" + name + "' (attention, unknown, none)");
+}
+
+PlannerConfig loadPlannerConfig(const std::filesystem::path& file) {
+  return fromNode(loadYamlFile(file), file);
+}
+
+PlannerConfig parsePlannerConfig(const std::string& yaml, const std::filesystem::path& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(what, std::string("invalid YAML: ") + e.what());
+  }
+  return fromNode(root, what);
+}
+
+std::string plannerConfigToYaml(const PlannerConfig& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << c.name;
+  out << YAML::Key << "description" << YAML::Value << c.description;
+  out << YAML::Key << "sampler" << YAML::Value << samplerName(c.sampler);
+  out << YAML::Key << "information_gain" << YAML::Value << gainName(c.gain_kind);
+  out << YAML::Key << "map" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << mapModeName(c.map.mode);
+  out << YAML::Key << "coarse_resolution" << YAML::Value << c.map.coarse_resolution;
+  out << YAML::Key << "fine_resolution" << YAML::Value << c.map.fine_resolution;
+  out << YAML::Key << "max_range" << YAML::Value << c.map.max_range;
+  out << YAML::EndMap;
+  const SamplingConfig& s = c.sampling;
+  out << YAML::Key << "sampling" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "sensor_distance" << YAML::Value << s.sensor_distance;
+  out << YAML::Key << "min_distance" << YAML::Value << s.min_distance;
+  out << YAML::Key << "max_distance" << YAML::Value << s.max_distance;
+  out << YAML::Key << "cap_half_angle_deg" << YAML::Value << s.cap_half_angle / kDegree;
+  out << YAML::Key << "points_per_target" << YAML::Value << s.points_per_target;
+  out << YAML::Key << "max_targets" << YAML::Value << s.max_targets;
+  out << YAML::Key << "fallback_points" << YAML::Value << s.fallback_points;
+  out << YAML::Key << "random_candidates" << YAML::Value << s.random_candidates;
+  out << YAML::Key << "sphere_distance" << YAML::Value << s.sphere_distance;
+  out << YAML::Key << "sphere_points" << YAML::Value << s.sphere_points;
+  out << YAML::EndMap;
+  out << YAML::Key << "gain" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rays_x" << YAML::Value << c.gain.rays_x;
+  out << YAML::Key << "rays_y" << YAML::Value << c.gain.rays_y;
+  out << YAML::Key << "max_range" << YAML::Value << c.gain.max_range;
+  out << YAML::EndMap;
+  out << YAML::Key << "utility" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "alpha" << YAML::Value << c.alpha;
+  out << YAML::Key << "threshold" << YAML::Value << c.threshold;
+  out << YAML::EndMap;
+  out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "max_attempts" << YAML::Value << c.max_attempts;
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::filesystem::path> dataDirectories() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("FVP_DATA_DIR"); env && *env) dirs.emplace_back(env);
+  if (!sourceDataDir().empty()) dirs.push_back(sourceDataDir());
+  if (!installDataDir().empty()) dirs.push_back(installDataDir());
+  return dirs;
+}
+
+std::filesystem::path findDataFile(const std::filesystem::path& relative) {
+  std::string tried;
+  for (const auto& dir : dataDirectories()) {
+    const auto candidate = dir / relative;
+    if (std::filesystem::is_regular_file(candidate)) return candidate;
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  throw Error(relative, "not found in the data directories (" + tried + ")");
+}
+
+std::filesystem::path findPlannerConfig(const std::string& name_or_path) {
+  if (std::filesystem::is_regular_file(name_or_path)) return name_or_path;
+  const bool looks_like_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+  if (looks_like_path)
+    throw Error(name_or_path, "no such file");
+  try {
+    return findDataFile(std::filesystem::path("configs") / (name_or_path + ".yaml"));
+  } catch (const Error& e) {
+    throw Error(name_or_path, "no such planner: " + e.problem());
+  }
+}
+
+const std::vector<std::string>& tableOneVariants() {
+  static const std::vector<std::string> names = {"fvp",    "nag-fvp", "sm-fvp-lr", "sm-fvp-hr",
+                                                 "rvp-lr", "rvp-hr",  "rs",        "eds"};
+  return names;
+}
+
+}  // namespace fvp
