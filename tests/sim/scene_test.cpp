@@ -186,3 +186,18 @@ TEST(SimScene, FrontalViewLooksAlongPlusYAtTheTarget) {
 
 }  // namespace
 }  // namespace fvp::sim
+
+namespace fvp::sim {
+namespace {
+
+TEST(SimScene, EmbeddedDefaultSceneIsSpindleMediumSeedOne) {
+  const std::filesystem::path file = FVP_SOURCE_DIR "/data/scenes/default.yaml";
+  const Scene scene = readScene(file);
+  EXPECT_EQ(scene.topology, Topology::Spindle);
+  EXPECT_EQ(scene.foliage, Foliage::Medium);
+  EXPECT_EQ(sceneToYaml(scene), sceneToYaml(generateScene(Topology::Spindle, Foliage::Medium, 1)))
+      << "regenerate: fvp-sim-scene --topology spindle --foliage medium --seed 1 -o " << file;
+}
+
+}  // namespace
+}  // namespace fvp::sim
