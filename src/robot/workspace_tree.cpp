@@ -32,6 +32,17 @@ WorkspaceTree::WorkspaceTree(double resolution) {
   tree_ = std::make_shared<octomap::OcTree>(resolution);
 }
 
+WorkspaceTree::WorkspaceTree(const WorkspaceTree& other)
+    : tree_(std::make_shared<octomap::OcTree>(*other.tree_)), base_pose_(other.base_pose_) {}
+
+WorkspaceTree& WorkspaceTree::operator=(const WorkspaceTree& other) {
+  if (this != &other) {
+    tree_ = std::make_shared<octomap::OcTree>(*other.tree_);
+    base_pose_ = other.base_pose_;
+  }
+  return *this;
+}
+
 WorkspaceTree WorkspaceTree::build(const RobotModel& robot, const WorkspaceOptions& options,
                                    WorkspaceStats* stats) {
   const auto began = std::chrono::steady_clock::now();

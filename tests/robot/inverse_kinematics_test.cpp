@@ -57,6 +57,9 @@ TEST(Ur5Ik, RoundTripOverTenThousandRandomConfigurations) {
     }
     worst_match = std::max(worst_match, best);
   }
+  RecordProperty("worst_position_error_m", test::sci(worst_position));
+  RecordProperty("worst_rotation_error_rad", test::sci(worst_rotation));
+  RecordProperty("worst_original_gap_rad", test::sci(worst_match));
   EXPECT_LT(worst_position, 1e-6);
   EXPECT_LT(worst_rotation, 1e-6);
   EXPECT_LT(worst_match, 1e-6) << "an original configuration was not among the solutions";
@@ -114,6 +117,8 @@ TEST(InverseKinematics, CameraRoundTripWithSliderOverTenThousandConfigurations) 
     }
     original_found += found;
   }
+  RecordProperty("worst_position_error_m", test::sci(worst_position));
+  RecordProperty("worst_rotation_error_rad", test::sci(worst_rotation));
   EXPECT_LT(worst_position, 1e-6);
   EXPECT_LT(worst_rotation, 1e-6);
   EXPECT_EQ(original_found, 10000);

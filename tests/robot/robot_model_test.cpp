@@ -47,6 +47,7 @@ TEST(RobotModel, FlangeMatchesAnIndependentDhTable) {
     const Eigen::Matrix4d dh = test::ur5Dh(q.tail<6>());
     worst = std::max(worst, (flange.matrix() - dh).cwiseAbs().maxCoeff());
   }
+  RecordProperty("worst_matrix_entry_error", test::sci(worst));
   EXPECT_LT(worst, 1e-9);
 }
 
@@ -71,6 +72,8 @@ TEST(RobotModel, CameraPoseInTheWorldMatchesTheDhChainAndBasePose) {
       EXPECT_LT((model.linkPoses(q)[model.cameraLink()].matrix() - camera.matrix()).norm(), 1e-12);
     }
   }
+  RecordProperty("worst_position_error_m", test::sci(worst_position));
+  RecordProperty("worst_rotation_entry_error", test::sci(worst_rotation));
   EXPECT_LT(worst_position, 1e-9);
   EXPECT_LT(worst_rotation, 1e-9);
 }

@@ -10,6 +10,13 @@
 
 namespace fvp::test {
 
+/// A number in scientific notation, for RecordProperty.
+inline std::string sci(double value) {
+  std::ostringstream out;
+  out << std::scientific << value;
+  return out.str();
+}
+
 inline std::string urdfPath() {
   return std::string(FVP_SOURCE_DIR) + "/data/robots/ur5_slider.urdf";
 }

@@ -41,7 +41,9 @@ class CollisionChecker {
 
   /// The obstacle map in world coordinates: voxels with occupancy probability
   /// above `occupied_probability` are obstacles (DESIGN.md: occupied p > 0.6);
-  /// unknown space is not. nullptr removes the environment.
+  /// unknown space is not. nullptr removes the environment. The octree is
+  /// read at every check (not copied): after changing it in place, make no
+  /// check concurrently with the change.
   void setEnvironment(std::shared_ptr<const octomap::OcTree> octree,
                       double occupied_probability = 0.6);
   bool hasEnvironment() const;

@@ -36,6 +36,11 @@ class WorkspaceTree {
  public:
   /// An empty tree.
   explicit WorkspaceTree(double resolution = 0.02);
+  /// Copies are deep (the octree is copied), moves are cheap.
+  WorkspaceTree(const WorkspaceTree& other);
+  WorkspaceTree& operator=(const WorkspaceTree& other);
+  WorkspaceTree(WorkspaceTree&&) noexcept = default;
+  WorkspaceTree& operator=(WorkspaceTree&&) noexcept = default;
 
   /// Samples options.samples configurations uniformly within the joint limits
   /// (sample i of chunk k drawn from Rng(seed).fork(k), so the result does not
