@@ -2,11 +2,10 @@
 // folders (associations.csv).
 
 #include <fvp/sizing/pipeline.hpp>
-
-#include "cli.hpp"
-
 #include <iostream>
 #include <set>
+
+#include "cli.hpp"
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-associate", [&] {
@@ -29,14 +28,17 @@ int main(int argc, char** argv) {
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
     const auto& folders = args.positional();
-    return fvp::cli::forEachFolder("fvp-associate", folders, [&](const std::filesystem::path& folder) {
-      const fvp::SizingWorkspace ws(folder, fvp::outputFolderFor(folder, out, folders.size() > 1));
-      const std::vector<fvp::AssociationRow> rows = fvp::writeAssociationStep(ws, options);
-      std::set<int> fruitlets;
-      int dropped = 0;
-      for (const auto& row : rows) row.fruitlet >= 0 ? void(fruitlets.insert(row.fruitlet)) : void(++dropped);
-      std::cout << folder.string() << ": " << fruitlets.size() << " fruitlets from " << rows.size()
-                << " detections (" << dropped << " dropped)\n";
-    });
+    return fvp::cli::forEachFolder(
+        "fvp-associate", folders, [&](const std::filesystem::path& folder) {
+          const fvp::SizingWorkspace ws(folder,
+                                        fvp::outputFolderFor(folder, out, folders.size() > 1));
+          const std::vector<fvp::AssociationRow> rows = fvp::writeAssociationStep(ws, options);
+          std::set<int> fruitlets;
+          int dropped = 0;
+          for (const auto& row : rows)
+            row.fruitlet >= 0 ? void(fruitlets.insert(row.fruitlet)) : void(++dropped);
+          std::cout << folder.string() << ": " << fruitlets.size() << " fruitlets from "
+                    << rows.size() << " detections (" << dropped << " dropped)\n";
+        });
   });
 }

@@ -4,19 +4,19 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
+#include <iostream>
 
 #include "cli.hpp"
 
-#include <iostream>
-
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-eval", [&] {
-    fvp::cli::Args args("fvp-eval", "CAPTURE... [options]",
-                        "Matches each capture's sized fruitlets (sizes.csv) one-to-one to the true\n"
-                        "ones (minimum total centre distance, pairs within the gate) and writes\n"
-                        "metrics.json (MP, MAE, MAPE, R2) and sizes.svg (predicted vs true). With\n"
-                        "several captures it also prints the metrics of all matches pooled, as\n"
-                        "Table I pools its trials.");
+    fvp::cli::Args args(
+        "fvp-eval", "CAPTURE... [options]",
+        "Matches each capture's sized fruitlets (sizes.csv) one-to-one to the true\n"
+        "ones (minimum total centre distance, pairs within the gate) and writes\n"
+        "metrics.json (MP, MAE, MAPE, R2) and sizes.svg (predicted vs true). With\n"
+        "several captures it also prints the metrics of all matches pooled, as\n"
+        "Table I pools its trials.");
     args.positionals("CAPTURE...", 1, -1, "capture folders with sizes.csv")
         .option("truth", "", "ground_truth.yaml for every capture (default: each capture's own)")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
@@ -32,24 +32,26 @@ int main(int argc, char** argv) {
                           : std::nullopt;
     const auto& folders = args.positional();
     std::vector<fvp::Evaluation> evaluations;
-    const int status = fvp::cli::forEachFolder("fvp-eval", folders, [&](const std::filesystem::path& folder) {
-      const fvp::SizingWorkspace ws(folder, fvp::outputFolderFor(folder, out, folders.size() > 1));
-      const fvp::GroundTruth truth = shared_truth ? *shared_truth : ws.capture().groundTruth();
-      evaluations.push_back(fvp::writeEvaluationStep(ws, truth, match));
-      std::cout << folder.string() << ": " << fvp::describeMetrics(fvp::metricsOf(evaluations.back()))
-                << "\n";
-    });
+    const int status =
+        fvp::cli::forEachFolder("fvp-eval", folders, [&](const std::filesystem::path& folder) {
+          const fvp::SizingWorkspace ws(folder,
+                                        fvp::outputFolderFor(folder, out, folders.size() > 1));
+          const fvp::GroundTruth truth = shared_truth ? *shared_truth : ws.capture().groundTruth();
+          evaluations.push_back(fvp::writeEvaluationStep(ws, truth, match));
+          std::cout << folder.string() << ": "
+                    << fvp::describeMetrics(fvp::metricsOf(evaluations.back())) << "\n";
+        });
     if (folders.size() > 1 || args.has("pooled")) {
       const fvp::Evaluation pooled = fvp::poolEvaluations(evaluations);
-      std::cout << "pooled over " << evaluations.size() << " captures: "
-                << fvp::describeMetrics(fvp::metricsOf(pooled)) << "\n";
+      std::cout << "pooled over " << evaluations.size()
+                << " captures: " << fvp::describeMetrics(fvp::metricsOf(pooled)) << "\n";
       if (args.has("pooled")) {
         const std::filesystem::path dir = args.get("pooled");
         fvp::writeMetrics(dir / "metrics.json", fvp::metricsOf(pooled));
-        fvp::writeTextAtomic(dir / "sizes.svg",
-                             fvp::sizePlotSvg(pooled.matches, "pooled over " +
-                                                                  std::to_string(evaluations.size()) +
-                                                                  " captures"));
+        fvp::writeTextAtomic(
+            dir / "sizes.svg",
+            fvp::sizePlotSvg(pooled.matches,
+                             "pooled over " + std::to_string(evaluations.size()) + " captures"));
       }
     }
     return status;

@@ -2,10 +2,9 @@
 // capture folders (centroids.csv, then registration.csv).
 
 #include <fvp/sizing/pipeline.hpp>
+#include <iostream>
 
 #include "cli.hpp"
-
-#include <iostream>
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-register", [&] {
@@ -31,16 +30,19 @@ int main(int argc, char** argv) {
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
     const auto& folders = args.positional();
-    return fvp::cli::forEachFolder("fvp-register", folders, [&](const std::filesystem::path& folder) {
-      const fvp::SizingWorkspace ws(folder, fvp::outputFolderFor(folder, out, folders.size() > 1));
-      const std::vector<fvp::CentroidRow> centroids =
-          args.has("redo") ? fvp::writeCentroidsStep(ws, options) : fvp::ensureCentroids(ws, options);
-      const fvp::RegistrationResult result = fvp::writeRegistrationStep(ws, options);
-      std::cout << folder.string() << ": " << centroids.size() << " centroids in "
-                << result.offsets.size() << " frames, fixed frame " << result.fixed_frame
-                << ", cost " << result.initial_cost << " -> " << result.final_cost << " ("
-                << result.iterations << " iterations" << (result.converged ? "" : ", not converged")
-                << ")\n";
-    });
+    return fvp::cli::forEachFolder(
+        "fvp-register", folders, [&](const std::filesystem::path& folder) {
+          const fvp::SizingWorkspace ws(folder,
+                                        fvp::outputFolderFor(folder, out, folders.size() > 1));
+          const std::vector<fvp::CentroidRow> centroids = args.has("redo")
+                                                              ? fvp::writeCentroidsStep(ws, options)
+                                                              : fvp::ensureCentroids(ws, options);
+          const fvp::RegistrationResult result = fvp::writeRegistrationStep(ws, options);
+          std::cout << folder.string() << ": " << centroids.size() << " centroids in "
+                    << result.offsets.size() << " frames, fixed frame " << result.fixed_frame
+                    << ", cost " << result.initial_cost << " -> " << result.final_cost << " ("
+                    << result.iterations << " iterations"
+                    << (result.converged ? "" : ", not converged") << ")\n";
+        });
   });
 }

@@ -2,10 +2,9 @@
 // (ellipses.csv, sizes.csv), running the missing earlier sizing steps.
 
 #include <fvp/sizing/pipeline.hpp>
+#include <iostream>
 
 #include "cli.hpp"
-
-#include <iostream>
 
 namespace {
 

@@ -1,8 +1,6 @@
-#include <fvp/sizing/association.hpp>
-
-#include <fvp/core/error.hpp>
-
 #include <algorithm>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/association.hpp>
 #include <map>
 
 namespace fvp {
@@ -37,8 +35,7 @@ std::vector<int> onePerFrame(const std::vector<AssociationNode>& nodes, const Gr
     const int edges_kept = edgesWithin(graph, kept, cluster);
     const double d_node = (nodes[node].position - mean).norm();
     const double d_kept = (nodes[kept].position - mean).norm();
-    if (edges_node > edges_kept || (edges_node == edges_kept && d_node < d_kept))
-      it->second = node;
+    if (edges_node > edges_kept || (edges_node == edges_kept && d_node < d_kept)) it->second = node;
   }
   std::vector<int> kept;
   for (const auto& entry : best_of_frame) kept.push_back(entry.second);

@@ -1,8 +1,6 @@
-#include <fvp/sizing/centroids.hpp>
-
-#include <fvp/core/error.hpp>
-
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/centroids.hpp>
 #include <map>
 
 namespace fvp {
@@ -18,8 +16,7 @@ void checkImages(const cv::Mat& disparity, const cv::Mat& labels) {
   if (disparity.type() != CV_32FC1) throw Error("centroids: disparity must be CV_32FC1");
   if (labels.type() != CV_16UC1 && labels.type() != CV_8UC1)
     throw Error("centroids: mask must be CV_16UC1 or CV_8UC1");
-  if (disparity.size() != labels.size())
-    throw Error("centroids: disparity and mask sizes differ");
+  if (disparity.size() != labels.size()) throw Error("centroids: disparity and mask sizes differ");
 }
 
 }  // namespace

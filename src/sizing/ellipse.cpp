@@ -1,11 +1,8 @@
-#include <fvp/sizing/ellipse.hpp>
-
-#include <fvp/core/error.hpp>
-
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/ellipse.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace fvp {
 
@@ -102,7 +99,8 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   cv::compare(labels, cv::Scalar(detection), is_detection, cv::CMP_EQ);
   const cv::Rect box = cv::boundingRect(is_detection);
   if (box.area() == 0) return std::nullopt;
-  const cv::Rect roi = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, labels.cols, labels.rows);
+  const cv::Rect roi =
+      (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, labels.cols, labels.rows);
   const cv::Mat crop_labels = labels(roi), crop_disparity = disparity(roi);
 
   if (pixelCount(crop_labels, detection) < std::max(options.min_pixels, 1)) return std::nullopt;
@@ -110,7 +108,8 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   if (d <= 0) return std::nullopt;
 
   std::vector<cv::Point2f> outline = maskOutline(crop_labels, detection);
-  for (cv::Point2f& p : outline) p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  for (cv::Point2f& p : outline)
+    p += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   std::vector<cv::Point2f> hull;
   cv::convexHull(outline, hull);
   // fitEllipse needs five points; a hull with fewer (a thin sliver) is fitted

@@ -1,8 +1,6 @@
-#include <fvp/sizing/final_sizes.hpp>
-
-#include <fvp/core/error.hpp>
-
 #include <algorithm>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/final_sizes.hpp>
 #include <map>
 #include <utility>
 
@@ -29,8 +27,7 @@ const EllipseRow* chosenView(std::vector<const EllipseRow*> views, SizeAggregate
 
 std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,
-                                const std::vector<EllipseRow>& ellipses,
-                                SizeAggregate aggregate) {
+                                const std::vector<EllipseRow>& ellipses, SizeAggregate aggregate) {
   if (positions.size() != associations.size())
     throw Error("sizes: one position per association row expected");
   std::map<std::pair<int, int>, const EllipseRow*> ellipse_of;

@@ -1,12 +1,9 @@
-#include <fvp/sizing/hcs.hpp>
-
-#include <fvp/core/error.hpp>
-
+#include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/one_bit_color_map.hpp>
 #include <boost/graph/stoer_wagner_min_cut.hpp>
-
-#include <algorithm>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/hcs.hpp>
 #include <set>
 #include <string>
 
@@ -14,9 +11,9 @@ namespace fvp {
 
 namespace {
 
-using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                         boost::no_property,
-                                         boost::property<boost::edge_weight_t, int>>;
+using BoostGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, int>>;
 
 // The simple graph (no loops, no duplicate edges) as sorted adjacency sets.
 std::vector<std::set<int>> adjacency(const Graph& graph) {
@@ -116,8 +113,8 @@ std::pair<int, std::vector<int>> minimumCut(const Graph& graph) {
   for (int a = 0; a < graph.node_count; ++a)
     for (int b : neighbours[a])
       if (a < b) boost::add_edge(a, b, 1, g);
-  auto parity = boost::make_one_bit_color_map(boost::num_vertices(g),
-                                              boost::get(boost::vertex_index, g));
+  auto parity =
+      boost::make_one_bit_color_map(boost::num_vertices(g), boost::get(boost::vertex_index, g));
   const int cut =
       boost::stoer_wagner_min_cut(g, boost::get(boost::edge_weight, g), boost::parity_map(parity));
   std::vector<int> side;
@@ -130,8 +127,9 @@ std::vector<std::vector<int>> highlyConnectedSubgraphs(const Graph& graph) {
   std::vector<std::vector<int>> clusters;
   clusterAny(graph, clusters);
   for (std::vector<int>& cluster : clusters) std::sort(cluster.begin(), cluster.end());
-  std::sort(clusters.begin(), clusters.end(),
-            [](const std::vector<int>& a, const std::vector<int>& b) { return a.front() < b.front(); });
+  std::sort(
+      clusters.begin(), clusters.end(),
+      [](const std::vector<int>& a, const std::vector<int>& b) { return a.front() < b.front(); });
   return clusters;
 }
 

@@ -1,8 +1,6 @@
-#include <fvp/sizing/hungarian.hpp>
-
-#include <fvp/core/error.hpp>
-
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/hungarian.hpp>
 #include <limits>
 
 namespace fvp {
@@ -70,7 +68,8 @@ std::vector<int> minimumCostAssignment(const Eigen::MatrixXd& cost) {
   // More rows than columns: assign the columns to rows on the transpose.
   const std::vector<int> row_of_column = assignRows(cost.transpose());
   std::vector<int> column_of(cost.rows(), -1);
-  for (std::size_t j = 0; j < row_of_column.size(); ++j) column_of[row_of_column[j]] = static_cast<int>(j);
+  for (std::size_t j = 0; j < row_of_column.size(); ++j)
+    column_of[row_of_column[j]] = static_cast<int>(j);
   return column_of;
 }
 

@@ -1,10 +1,8 @@
-#include <fvp/sizing/metrics.hpp>
-
-#include <fvp/core/error.hpp>
-#include <fvp/sizing/hungarian.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/hungarian.hpp>
+#include <fvp/sizing/metrics.hpp>
 #include <limits>
 
 namespace fvp {

@@ -1,12 +1,10 @@
-#include <fvp/sizing/pipeline.hpp>
-
+#include <cmath>
+#include <cstdio>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/centroids.hpp>
+#include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
-
-#include <cmath>
-#include <cstdio>
 #include <map>
 #include <utility>
 
@@ -74,8 +72,7 @@ fs::path SizingWorkspace::input(const std::string& name) const {
   throw Error(capture_.file(name), "no such table");
 }
 
-std::optional<fs::path> outputFolderFor(const fs::path& capture,
-                                        const std::optional<fs::path>& out,
+std::optional<fs::path> outputFolderFor(const fs::path& capture, const std::optional<fs::path>& out,
                                         bool several_captures) {
   if (!out) return std::nullopt;
   if (!several_captures) return *out;
@@ -150,7 +147,8 @@ RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const Sizing
       registrationFrames(ws.capture(), ensureCentroids(ws, options));
   RegistrationResult result = registerFrames(frames, options.registration);
   std::vector<RegistrationRow> rows;
-  for (std::size_t i = 0; i < frames.size(); ++i) rows.push_back({frames[i].frame, result.offsets[i]});
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    rows.push_back({frames[i].frame, result.offsets[i]});
   writeRegistration(ws.output("registration.csv"), rows);
   return result;
 }
@@ -175,9 +173,9 @@ std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOpti
   for (const AssociationRow& a : associations) {
     const auto it = registered.find({a.frame, a.detection});
     if (it == registered.end())
-      throw Error(ws.input("associations.csv"),
-                  "frame " + std::to_string(a.frame) + " detection " +
-                      std::to_string(a.detection) + " has no centroid");
+      throw Error(ws.input("associations.csv"), "frame " + std::to_string(a.frame) + " detection " +
+                                                    std::to_string(a.detection) +
+                                                    " has no centroid");
     positions.push_back(it->second);
   }
   const std::vector<EllipseRow> ellipses =

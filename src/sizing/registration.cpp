@@ -1,10 +1,8 @@
-#include <fvp/sizing/registration.hpp>
-
-#include <fvp/core/error.hpp>
-
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/registration.hpp>
 #include <memory>
 #include <string>
 
@@ -73,13 +71,13 @@ int fixedIndex(const std::vector<RegistrationFrame>& frames, const RegistrationO
   for (std::size_t i = 0; i < frames.size(); ++i)
     if (frames[i].frame == fixed_frame) return static_cast<int>(i);
   if (options.fixed_frame)
-    throw Error("registration: fixed frame " + std::to_string(fixed_frame) + " is not an input frame");
+    throw Error("registration: fixed frame " + std::to_string(fixed_frame) +
+                " is not an input frame");
   return -1;
 }
 
-void addFramePair(ceres::Problem& problem, ceres::LossFunction* loss,
-                  const RegistrationFrame& a, double* t_a, const RegistrationFrame& b,
-                  double* t_b, bool b_fixed) {
+void addFramePair(ceres::Problem& problem, ceres::LossFunction* loss, const RegistrationFrame& a,
+                  double* t_a, const RegistrationFrame& b, double* t_b, bool b_fixed) {
   for (const Eigen::Vector3d& c_a : a.centroids) {
     for (const Eigen::Vector3d& c_b : b.centroids) {
       if (b_fixed)

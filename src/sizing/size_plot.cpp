@@ -1,8 +1,7 @@
-#include <fvp/sizing/size_plot.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fvp/sizing/size_plot.hpp>
 #include <sstream>
 #include <string>
 
@@ -10,8 +9,8 @@ namespace fvp {
 
 namespace {
 
-constexpr double kSize = 520;    // the square canvas, px
-constexpr double kMargin = 60;   // room for the axes' labels
+constexpr double kSize = 520;   // the square canvas, px
+constexpr double kMargin = 60;  // room for the axes' labels
 constexpr double kPlot = kSize - 2 * kMargin;
 
 std::string fixed(double value, int decimals) {
@@ -24,11 +23,20 @@ std::string escapeXml(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -62,17 +70,18 @@ void axes(std::ostringstream& svg, const Range& r) {
   }
   svg << "</g>\n<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n";
   for (double mm = r.lo; mm <= r.hi + 1e-9; mm += step) {
-    svg << "<text x=\"" << r.x(mm) << "\" y=\"" << r.y(r.lo) + 18
-        << "\" text-anchor=\"middle\">" << fixed(mm, 0) << "</text>\n";
-    svg << "<text x=\"" << r.x(r.lo) - 8 << "\" y=\"" << r.y(mm) + 4
-        << "\" text-anchor=\"end\">" << fixed(mm, 0) << "</text>\n";
+    svg << "<text x=\"" << r.x(mm) << "\" y=\"" << r.y(r.lo) + 18 << "\" text-anchor=\"middle\">"
+        << fixed(mm, 0) << "</text>\n";
+    svg << "<text x=\"" << r.x(r.lo) - 8 << "\" y=\"" << r.y(mm) + 4 << "\" text-anchor=\"end\">"
+        << fixed(mm, 0) << "</text>\n";
   }
   svg << "<text x=\"" << kSize / 2 << "\" y=\"" << kSize - 15
       << "\" text-anchor=\"middle\">Ground truth size (mm)</text>\n";
-  svg << "<text x=\"18\" y=\"" << kSize / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
-      << kSize / 2 << ")\">Predicted size (mm)</text>\n</g>\n";
-  svg << "<rect x=\"" << kMargin << "\" y=\"" << kMargin << "\" width=\"" << kPlot
-      << "\" height=\"" << kPlot << "\" fill=\"none\" stroke=\"#333\"/>\n";
+  svg << "<text x=\"18\" y=\"" << kSize / 2
+      << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " << kSize / 2
+      << ")\">Predicted size (mm)</text>\n</g>\n";
+  svg << "<rect x=\"" << kMargin << "\" y=\"" << kMargin << "\" width=\"" << kPlot << "\" height=\""
+      << kPlot << "\" fill=\"none\" stroke=\"#333\"/>\n";
 }
 
 }  // namespace
@@ -106,8 +115,8 @@ std::string sizePlotSvg(const std::vector<SizeMatch>& matches, const std::string
   svg << "</g>\n";
   const std::string r2 = std::isfinite(fit.r2) ? fixed(fit.r2, 3) : "n/a";
   svg << "<text class=\"r2\" x=\"" << kMargin + 10 << "\" y=\"" << kMargin + 22
-      << "\" font-family=\"sans-serif\" font-size=\"15\">R\u00b2 = " << r2
-      << "</text>\n<text x=\"" << kMargin + 10 << "\" y=\"" << kMargin + 40
+      << "\" font-family=\"sans-serif\" font-size=\"15\">R\u00b2 = " << r2 << "</text>\n<text x=\""
+      << kMargin + 10 << "\" y=\"" << kMargin + 40
       << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#555\">n = " << matches.size()
       << "</text>\n</svg>\n";
   return svg.str();

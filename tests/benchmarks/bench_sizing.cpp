@@ -1,6 +1,8 @@
 // Sizing benchmarks: registration, HCS association, ellipse fitting and the
 // assignment, at the sizes of a simulated trial (and larger).
 
+#include <benchmark/benchmark.h>
+
 #include <fvp/core/rng.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/sizing/association.hpp>
@@ -9,8 +11,6 @@
 #include <fvp/sizing/registration.hpp>
 
 #include "../sizing/synthetic_centroids.hpp"
-
-#include <benchmark/benchmark.h>
 
 namespace {
 

@@ -1,11 +1,10 @@
-#include <fvp/sizing/association.hpp>
-
-#include "synthetic_centroids.hpp"
-
 #include <gtest/gtest.h>
 
+#include <fvp/sizing/association.hpp>
 #include <map>
 #include <set>
+
+#include "synthetic_centroids.hpp"
 
 namespace fvp {
 namespace {
@@ -59,8 +58,8 @@ TEST(Association, OneNodePerFrameKeepsTheBestConnected) {
   EXPECT_EQ(rows[4].fruitlet, -1);
   // Now a case where both frame-0 nodes stay in one highly connected cluster:
   // frames 1..4 all within tau of both frame-0 detections.
-  nodes = {node(0, 1, 0), node(0, 2, 0.004), node(1, 1, 0.002), node(2, 1, 0.0021),
-           node(3, 1, 0.0019), node(4, 1, 0.0022)};
+  nodes = {node(0, 1, 0),      node(0, 2, 0.004),  node(1, 1, 0.002),
+           node(2, 1, 0.0021), node(3, 1, 0.0019), node(4, 1, 0.0022)};
   // Frame 0 detection 1 is 4.5 mm from a far frame-5 node; detection 2 is not linked to it.
   nodes.push_back(node(5, 1, -0.0045));
   const std::vector<AssociationRow> two = associate(nodes, options);

@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/centroids.hpp>
-
-#include <gtest/gtest.h>
 
 namespace fvp {
 namespace {
@@ -16,7 +16,7 @@ TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
   labels(cv::Rect(20, 10, 11, 5)).setTo(1);  // columns 20..30, rows 10..14
   disparity.setTo(camera.disparityFromDepth(depth));
   labels(cv::Rect(60, 50, 4, 4)).setTo(2);
-  disparity(cv::Rect(60, 50, 4, 4)).setTo(0);  // detection 2: no valid disparity
+  disparity(cv::Rect(60, 50, 4, 4)).setTo(0);   // detection 2: no valid disparity
   disparity.at<float>(14, 30) = std::nanf("");  // one invalid pixel of detection 1
 
   Pose pose = Pose::Identity();
@@ -40,8 +40,7 @@ TEST(Centroids, AttentionRegionKeepsOnlyInsidePoints) {
   AttentionRegion region;
   region.center = {0.02, 0, 0.5};
   region.radius = 0.0101;
-  const auto centroids =
-      detectionCentroids(disparity, labels, camera, Pose::Identity(), region);
+  const auto centroids = detectionCentroids(disparity, labels, camera, Pose::Identity(), region);
   ASSERT_EQ(centroids.size(), 1u);
   // x = (col - 50) * 0.5 / 500 in [0.0099, 0.0301]: columns 60..80 (21 pixels).
   EXPECT_EQ(centroids[0].points, 21);

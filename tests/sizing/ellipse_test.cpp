@@ -1,10 +1,9 @@
-#include <fvp/core/error.hpp>
-#include <fvp/core/stereo_camera.hpp>
-#include <fvp/sizing/ellipse.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/core/stereo_camera.hpp>
+#include <fvp/sizing/ellipse.hpp>
 
 namespace fvp {
 namespace {
@@ -33,7 +32,8 @@ TEST(Ellipse, DiscOfKnownDiameterAtKnownDisparityIsSizedWithinOnePercent) {
       const cv::Mat labels = renderEllipse({200, 160}, {97.3, 81.6}, radius_px, radius_px, 0, 3);
       const cv::Mat disparity(labels.size(), CV_32FC1,
                               cv::Scalar(camera.disparityFromDepth(depth)));
-      for (DisparityStatistic statistic : {DisparityStatistic::Median, DisparityStatistic::Maximum}) {
+      for (DisparityStatistic statistic :
+           {DisparityStatistic::Median, DisparityStatistic::Maximum}) {
         EllipseOptions options;
         options.disparity = statistic;
         const auto row = fitDetectionEllipse(labels, disparity, 3, camera.baseline(), options);

@@ -1,6 +1,6 @@
-#include <fvp/sizing/final_sizes.hpp>
-
 #include <gtest/gtest.h>
+
+#include <fvp/sizing/final_sizes.hpp>
 
 namespace fvp {
 namespace {
@@ -15,15 +15,15 @@ EllipseRow ellipse(int frame, int detection, double size_mm) {
 
 TEST(FinalSizes, LargestOrMedianViewAndMeanPosition) {
   const std::vector<AssociationRow> associations = {
-      {0, 1, 0}, {1, 1, 0}, {2, 2, 0}, {3, 1, 0},  // fruitlet 0: four views, one unsized
-      {0, 2, 1}, {1, 2, 1},                        // fruitlet 1
-      {2, 1, -1},                                  // dropped
-      {3, 2, 2}};                                  // fruitlet 2: no sized view
-  const std::vector<Eigen::Vector3d> positions = {{0, 0, 0}, {0.002, 0, 0}, {0.004, 0, 0},
-                                                  {0.006, 0, 0}, {0.1, 0, 0}, {0.1, 0.002, 0},
-                                                  {1, 1, 1},   {2, 2, 2}};
-  const std::vector<EllipseRow> ellipses = {ellipse(0, 1, 9.0), ellipse(1, 1, 10.5),
-                                            ellipse(2, 2, 9.8), ellipse(0, 2, 12.0),
+      {0, 1, 0},  {1, 1, 0}, {2, 2, 0}, {3, 1, 0},  // fruitlet 0: four views, one unsized
+      {0, 2, 1},  {1, 2, 1},                        // fruitlet 1
+      {2, 1, -1},                                   // dropped
+      {3, 2, 2}};                                   // fruitlet 2: no sized view
+  const std::vector<Eigen::Vector3d> positions = {{0, 0, 0},     {0.002, 0, 0}, {0.004, 0, 0},
+                                                  {0.006, 0, 0}, {0.1, 0, 0},   {0.1, 0.002, 0},
+                                                  {1, 1, 1},     {2, 2, 2}};
+  const std::vector<EllipseRow> ellipses = {ellipse(0, 1, 9.0),  ellipse(1, 1, 10.5),
+                                            ellipse(2, 2, 9.8),  ellipse(0, 2, 12.0),
                                             ellipse(1, 2, 11.0), ellipse(2, 1, 30.0)};
   const std::vector<SizeRow> largest = finalSizes(associations, positions, ellipses);
   ASSERT_EQ(largest.size(), 2u);

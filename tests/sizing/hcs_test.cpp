@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/hcs.hpp>
-
-#include <gtest/gtest.h>
 
 namespace fvp {
 namespace {

@@ -1,12 +1,11 @@
-#include <fvp/core/error.hpp>
-#include <fvp/core/rng.hpp>
-#include <fvp/sizing/hungarian.hpp>
-#include <fvp/sizing/metrics.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/sizing/hungarian.hpp>
+#include <fvp/sizing/metrics.hpp>
 #include <numeric>
 
 namespace fvp {
@@ -123,7 +122,8 @@ double bruteForce(const Eigen::MatrixXd& cost) {
 TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   Rng rng(4);
   for (int trial = 0; trial < 60; ++trial) {
-    const int rows = static_cast<int>(rng.integer(1, 6)), cols = static_cast<int>(rng.integer(1, 6));
+    const int rows = static_cast<int>(rng.integer(1, 6)),
+              cols = static_cast<int>(rng.integer(1, 6));
     Eigen::MatrixXd cost(rows, cols);
     for (int i = 0; i < rows; ++i)
       for (int j = 0; j < cols; ++j) cost(i, j) = std::round(rng.uniform(0, 20));  // ties too

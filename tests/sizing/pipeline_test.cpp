@@ -1,11 +1,10 @@
-#include <fvp/core/error.hpp>
-#include <fvp/io/tables.hpp>
-#include <fvp/sizing/pipeline.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fvp/core/error.hpp>
+#include <fvp/io/tables.hpp>
+#include <fvp/sizing/pipeline.hpp>
 
 namespace fvp {
 namespace {
@@ -16,8 +15,9 @@ struct TempDir {
   fs::path path;
   TempDir() {
     path = fs::temp_directory_path() /
-           ("fvp_sizing_pipeline_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("fvp_sizing_pipeline_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(path);
     fs::create_directories(path);
   }

@@ -1,12 +1,11 @@
-#include <fvp/core/error.hpp>
-#include <fvp/sizing/registration.hpp>
-
-#include "synthetic_centroids.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/sizing/registration.hpp>
+
+#include "synthetic_centroids.hpp"
 
 namespace fvp {
 namespace {
@@ -122,10 +121,11 @@ TEST(Registration, AgreesWithIndependentGradientDescent) {
     const GradientDescent descent{s.frames, 0.007, 0.01, s.fixed_index};
     const std::vector<Eigen::Vector3d> reference = descent.solve();
     for (std::size_t i = 0; i < reference.size(); ++i)
-      EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001) << "seed " << seed << " frame " << i;
+      EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001)
+          << "seed " << seed << " frame " << i;
     // Same objective: the library's cost equals the hand-written one.
-    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.007), descent.cost(ceres.offsets, nullptr),
-                1e-15);
+    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.007),
+                descent.cost(ceres.offsets, nullptr), 1e-15);
     EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.007), ceres.final_cost, 1e-12);
   }
 }
@@ -159,9 +159,11 @@ TEST(Registration, PureTranslationIsUndoneExactly) {
   a.frame = 0;
   b.frame = 1;
   a.centroids = {{0, 0, 0}, {0.03, 0, 0}, {0, 0.03, 0}};
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
   b.rotation = rotation;
-  for (const auto& c : a.centroids) b.centroids.push_back(c + rotation * Eigen::Vector3d(0.004, 0, 0));
+  for (const auto& c : a.centroids)
+    b.centroids.push_back(c + rotation * Eigen::Vector3d(0.004, 0, 0));
   b.centroids.push_back({0.1, 0.1, 0.1});  // b has most centroids: it is fixed
   const RegistrationResult result = registerFrames({a, b});
   EXPECT_EQ(result.fixed_frame, 1);

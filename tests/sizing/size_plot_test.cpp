@@ -1,7 +1,6 @@
-#include <fvp/sizing/size_plot.hpp>
-
 #include <gtest/gtest.h>
 
+#include <fvp/sizing/size_plot.hpp>
 #include <regex>
 
 namespace fvp {

@@ -3,12 +3,11 @@
 // seen from several cameras, each frame's centroids shifted by a known offset
 // in its camera frame, with missed and spurious detections and centroid noise.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/sizing/registration.hpp>
-
-#include <Eigen/Core>
-#include <cmath>
 #include <vector>
 
 namespace fvp::test {
@@ -16,22 +15,22 @@ namespace fvp::test {
 struct SyntheticCapture {
   std::vector<Eigen::Vector3d> fruitlets;  // true centres, world
   std::vector<RegistrationFrame> frames;
-  std::vector<Eigen::Vector3d> true_shift;   // e_i: observed = true + R_i e_i (camera frame)
-  std::vector<std::vector<int>> truth_of;    // per frame, per centroid: fruitlet index or -1
-  int fixed_index = -1;                      // frame with most centroids; its e_i is zero
+  std::vector<Eigen::Vector3d> true_shift;  // e_i: observed = true + R_i e_i (camera frame)
+  std::vector<std::vector<int>> truth_of;   // per frame, per centroid: fruitlet index or -1
+  int fixed_index = -1;                     // frame with most centroids; its e_i is zero
 };
 
 struct SyntheticOptions {
   int fruitlets = 5;
   int frames = 12;
-  double min_separation = 0.02;  // between fruitlet centres, metres
-  double cluster_radius = 0.04;  // fruitlet centres within this of the cluster centre
-  double max_offset = 0.01;      // |e_i| <= this, metres
-  double missed = 0.3;           // probability a fruitlet is not detected in a frame
-  double spurious = 0.2;         // fraction of a frame's detections that are spurious
-  double noise = 0.0001;         // centroid noise per axis, metres
-  double spurious_radius = 0.06; // spurious centroids uniform in this ball around the cluster,
-  double spurious_clearance = 0; // at least this far from every fruitlet centre
+  double min_separation = 0.02;   // between fruitlet centres, metres
+  double cluster_radius = 0.04;   // fruitlet centres within this of the cluster centre
+  double max_offset = 0.01;       // |e_i| <= this, metres
+  double missed = 0.3;            // probability a fruitlet is not detected in a frame
+  double spurious = 0.2;          // fraction of a frame's detections that are spurious
+  double noise = 0.0001;          // centroid noise per axis, metres
+  double spurious_radius = 0.06;  // spurious centroids uniform in this ball around the cluster,
+  double spurious_clearance = 0;  // at least this far from every fruitlet centre
 };
 
 inline SyntheticCapture makeSyntheticCapture(std::uint64_t seed, const SyntheticOptions& o = {}) {
@@ -39,7 +38,8 @@ inline SyntheticCapture makeSyntheticCapture(std::uint64_t seed, const Synthetic
   SyntheticCapture s;
   const Eigen::Vector3d centre(0.6, 0.1, 1.2);
   while (static_cast<int>(s.fruitlets.size()) < o.fruitlets) {
-    const Eigen::Vector3d p = centre + rng.unitVector() * o.cluster_radius * std::cbrt(rng.uniform());
+    const Eigen::Vector3d p =
+        centre + rng.unitVector() * o.cluster_radius * std::cbrt(rng.uniform());
     bool far = true;
     for (const auto& q : s.fruitlets) far = far && (p - q).norm() >= o.min_separation;
     if (far) s.fruitlets.push_back(p);
@@ -56,7 +56,8 @@ inline SyntheticCapture makeSyntheticCapture(std::uint64_t seed, const Synthetic
     const Eigen::Vector3d e = rng.unitVector() * o.max_offset * rng.uniform();
     std::vector<int> truth;
     const auto noise = [&] {
-      return Eigen::Vector3d(rng.normal(0, o.noise), rng.normal(0, o.noise), rng.normal(0, o.noise));
+      return Eigen::Vector3d(rng.normal(0, o.noise), rng.normal(0, o.noise),
+                             rng.normal(0, o.noise));
     };
     for (int k = 0; k < o.fruitlets; ++k) {
       if (rng.uniform() < o.missed) continue;
@@ -67,7 +68,8 @@ inline SyntheticCapture makeSyntheticCapture(std::uint64_t seed, const Synthetic
     const double expected = o.spurious / (1 - o.spurious) * static_cast<double>(truth.size());
     const int spurious = static_cast<int>(std::floor(expected + rng.uniform()));
     for (int k = 0; k < spurious;) {
-      const Eigen::Vector3d p = centre + rng.unitVector() * o.spurious_radius * std::cbrt(rng.uniform());
+      const Eigen::Vector3d p =
+          centre + rng.unitVector() * o.spurious_radius * std::cbrt(rng.uniform());
       bool clear = true;
       for (const auto& f : s.fruitlets) clear = clear && (p - f).norm() >= o.spurious_clearance;
       if (!clear) continue;

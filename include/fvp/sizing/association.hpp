@@ -4,11 +4,9 @@
 // different frames closer than tau, and each highly connected subgraph is one
 // fruitlet.
 
+#include <Eigen/Core>
 #include <fvp/io/tables.hpp>
 #include <fvp/sizing/hcs.hpp>
-
-#include <Eigen/Core>
-
 #include <vector>
 
 namespace fvp {
@@ -20,8 +18,8 @@ struct AssociationNode {
 };
 
 struct AssociationOptions {
-  double tau = 0.007;    // edge when distance < tau, metres
-  int min_cluster = 3;   // clusters with fewer nodes (after the one-per-frame rule) are dropped
+  double tau = 0.007;   // edge when distance < tau, metres
+  int min_cluster = 3;  // clusters with fewer nodes (after the one-per-frame rule) are dropped
 };
 
 /// The graph of the nodes (node i = nodes[i]).

@@ -3,13 +3,11 @@
 // mask's valid 3D points in the world frame, keeping only points inside the
 // Attention Region when one is given.
 
+#include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
 #include <optional>
 #include <vector>
 

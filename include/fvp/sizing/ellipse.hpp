@@ -5,9 +5,7 @@
 // size = baseline * minor_axis_px / d, d a disparity statistic of the mask.
 
 #include <fvp/io/tables.hpp>
-
 #include <opencv2/core.hpp>
-
 #include <optional>
 #include <vector>
 

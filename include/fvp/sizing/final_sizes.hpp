@@ -1,10 +1,8 @@
 #pragma once
 // A fruitlet's size from its associated views (DESIGN.md section 3 "Sizing").
 
-#include <fvp/io/tables.hpp>
-
 #include <Eigen/Core>
-
+#include <fvp/io/tables.hpp>
 #include <vector>
 
 namespace fvp {

@@ -2,7 +2,6 @@
 // Minimum-cost assignment (Kuhn-Munkres with potentials, O(n^2 m)).
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace fvp {

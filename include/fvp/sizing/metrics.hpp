@@ -8,7 +8,6 @@
 
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/tables.hpp>
-
 #include <vector>
 
 namespace fvp {

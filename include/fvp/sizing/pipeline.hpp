@@ -4,6 +4,8 @@
 // Each step reads the tables of the step before from the workspace and writes
 // its own; the `ensure*` functions run a missing earlier step first.
 
+#include <Eigen/Core>
+#include <filesystem>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/tables.hpp>
 #include <fvp/sizing/association.hpp>
@@ -11,10 +13,6 @@
 #include <fvp/sizing/final_sizes.hpp>
 #include <fvp/sizing/metrics.hpp>
 #include <fvp/sizing/registration.hpp>
-
-#include <Eigen/Core>
-
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,7 +73,8 @@ std::vector<Eigen::Vector3d> registeredPositions(const CaptureFolder& capture,
                                                  const std::vector<RegistrationRow>& registration);
 
 /// Each step: computes its table, writes it to the workspace and returns it.
-std::vector<CentroidRow> writeCentroidsStep(const SizingWorkspace& ws, const SizingOptions& options);
+std::vector<CentroidRow> writeCentroidsStep(const SizingWorkspace& ws,
+                                            const SizingOptions& options);
 RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const SizingOptions& options);
 std::vector<AssociationRow> writeAssociationStep(const SizingWorkspace& ws,
                                                  const SizingOptions& options);

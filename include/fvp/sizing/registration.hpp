@@ -14,7 +14,6 @@
 // held at zero. Solved with Ceres's bounded trust-region minimiser.
 
 #include <Eigen/Core>
-
 #include <optional>
 #include <vector>
 

@@ -3,7 +3,6 @@
 // least-squares line, y = x, and R^2 in the corner. Plain SVG 1.1 text.
 
 #include <fvp/sizing/metrics.hpp>
-
 #include <string>
 #include <vector>
 
