@@ -18,15 +18,20 @@
 namespace fvp {
 
 struct PlanOptions {
-  /// OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, BKPIECE1, LBKPIECE1, EST, SBL.
+  /// OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, BKPIECE1,
+  /// LBKPIECE1, EST, SBL (the anytime ones, RRTstar and PRM, use the whole time limit).
   std::string planner = "RRTConnect";
-  double time_limit = 1.0;  // seconds of planning before giving up
-  double check_resolution =
-      0.01;              // largest joint step (rad, or m for the slider) between checked states
-  bool simplify = true;  // shortcut the path (greedy, then random shortcuts)
-  int simplify_attempts = 100;  // random shortcut attempts
-  std::uint64_t seed = 0;       // state sampling and shortcuts draw from fvp::Rng(seed)
-  IkOptions ik;                 // for planToPose
+  /// Seconds of search before giving up (kNoPath).
+  double time_limit = 1.0;
+  /// Largest joint step (rad, or m for the slider) between checked states.
+  double check_resolution = 0.01;
+  /// Shorten the path: greedy vertex skipping, then random shortcuts.
+  bool simplify = true;
+  int simplify_attempts = 100;
+  /// State sampling and shortcuts draw from fvp::Rng(seed).
+  std::uint64_t seed = 0;
+  /// For planToPose.
+  IkOptions ik;
 };
 
 enum class PlanStatus {
@@ -58,6 +63,8 @@ class MotionPlanner {
   /// The checker in use, e.g. to give it a new environment between plans.
   CollisionChecker& checker() { return checker_; }
   const CollisionChecker& checker() const { return checker_; }
+  /// The camera IK used by planToPose (e.g. for reachability tests of viewpoints).
+  const InverseKinematics& ik() const { return ik_; }
 
   PlanResult plan(const JointVector& start, const JointVector& goal,
                   const PlanOptions& options = {}) const;
