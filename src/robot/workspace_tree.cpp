@@ -17,7 +17,7 @@ namespace {
 // Samples are drawn in fixed chunks, chunk k from Rng(seed).fork(k): which
 // thread draws a chunk does not change the samples, and the tree is the union
 // of the marked voxels, so the result is the same for any thread count.
-constexpr std::uint64_t kChunk = 1u << 14;
+constexpr std::uint64_t kChunk = WorkspaceTree::kChunkSamples;
 
 using KeySet = std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash>;
 

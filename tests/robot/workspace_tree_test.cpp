@@ -34,7 +34,7 @@ TEST(WorkspaceTree, SameSeedSameTreeForAnyThreadCount) {
 }
 
 TEST(WorkspaceTree, HoldsExactlyTheCameraPositionsOfFreeSamples) {
-  // Rebuild the same sample sequence by hand (chunks of 2^14 from fork(k)).
+  // Rebuild the same sample sequence by hand (chunk k from fork(k)).
   WorkspaceOptions options = small(2);
   options.samples = 20000;
   WorkspaceStats stats;
@@ -44,10 +44,11 @@ TEST(WorkspaceTree, HoldsExactlyTheCameraPositionsOfFreeSamples) {
   WorkspaceTree expected(options.resolution);
   std::uint64_t free = 0;
   const Rng root(options.seed);
-  for (std::uint64_t chunk = 0; chunk * 16384 < options.samples; ++chunk) {
+  for (std::uint64_t chunk = 0; chunk * WorkspaceTree::kChunkSamples < options.samples; ++chunk) {
     Rng rng = root.fork(chunk);
-    for (std::uint64_t i = chunk * 16384;
-         i < std::min<std::uint64_t>(options.samples, (chunk + 1) * 16384); ++i) {
+    for (std::uint64_t i = chunk * WorkspaceTree::kChunkSamples;
+         i < std::min<std::uint64_t>(options.samples, (chunk + 1) * WorkspaceTree::kChunkSamples);
+         ++i) {
       const JointVector q = test::robot().randomConfiguration(rng);
       if (checker.selfCollision(q)) continue;
       ++free;

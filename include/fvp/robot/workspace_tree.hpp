@@ -34,6 +34,10 @@ struct WorkspaceStats {
 
 class WorkspaceTree {
  public:
+  /// Samples per chunk of the build: chunk k draws its samples from
+  /// Rng(seed).fork(k), whichever thread runs it.
+  static constexpr std::uint64_t kChunkSamples = 16384;
+
   /// An empty tree.
   explicit WorkspaceTree(double resolution = 0.02);
   /// Copies are deep (the octree is copied), moves are cheap.
