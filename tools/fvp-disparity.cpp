@@ -21,6 +21,7 @@ fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args) {
   o.speckle_range = static_cast<int>(args.integer("speckle-range"));
   o.disp12_max_diff = static_cast<int>(args.integer("disp12-max-diff"));
   o.mode = fvp::sgbmModeFromName(args.get("mode"));
+  o.pad_left = args.integer("pad-left") != 0;
   return o;
 }
 
@@ -52,13 +53,14 @@ int main(int argc, char** argv) {
         .option("min-disparity", "0", "smallest disparity searched (pixels)")
         .option("num-disparities", "320", "disparity range, a multiple of 16")
         .option("block-size", "3", "matched block size (odd)")
-        .option("p1", "0", "SGBM penalty P1 (0 = 8*channels*block^2)")
-        .option("p2", "0", "SGBM penalty P2 (0 = 32*channels*block^2)")
+        .option("p1", "0", "SGBM penalty P1 (0 = 2*channels*block^2)")
+        .option("p2", "0", "SGBM penalty P2 (0 = 5*channels*block^2)")
         .option("uniqueness", "10", "uniqueness ratio (%)")
         .option("speckle-window", "100", "speckle filter window (pixels, 0 = off)")
         .option("speckle-range", "2", "speckle filter disparity range")
         .option("disp12-max-diff", "1", "left-right consistency tolerance (pixels, -1 = off)")
         .option("mode", "sgbm", "sgbm, hh, 3way or hh4")
+        .option("pad-left", "1", "1: pad images so the leftmost columns get disparities too")
         .flag("missing-only", "skip frames that already have a disparity map");
     args.parse(argc, argv);
     const fvp::SgbmOptions options = sgbmOptions(args);

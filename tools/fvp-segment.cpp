@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
         "and run with --centroids-only.");
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .option("hsv-threshold", "0.15", "max HSV distance to a palette colour")
+        .option("value-weight", "0.25", "weight of brightness in the HSV distance")
         .option("eps", "0.01", "DBSCAN neighbourhood radius (metres)")
         .option("min-samples", "20", "DBSCAN core point threshold")
         .option("min-pixels", "100", "smallest mask kept (pixels)")
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
     args.parse(argc, argv);
     Settings settings;
     settings.segmentation.hsv_threshold = args.number("hsv-threshold");
+    settings.segmentation.value_weight = args.number("value-weight");
     settings.segmentation.dbscan_eps = args.number("eps");
     settings.segmentation.dbscan_min_samples = static_cast<int>(args.integer("min-samples"));
     settings.segmentation.min_mask_pixels = static_cast<int>(args.integer("min-pixels"));

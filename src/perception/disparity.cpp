@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <fvp/core/error.hpp>
 #include <fvp/perception/disparity.hpp>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
 
 namespace fvp {
 
@@ -44,16 +46,28 @@ cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOp
   if (left.empty() || left.size() != right.size() || left.type() != right.type() ||
       left.depth() != CV_8U || (left.channels() != 1 && left.channels() != 3))
     throw Error("SGBM: the images must be 8-bit grey or BGR pairs of one size");
-  // OpenCV's customary penalties: 8 and 32 per channel per block pixel.
+  // Penalties per channel per block pixel (see SgbmOptions).
   const int area = options.block_size * options.block_size * left.channels();
-  const int p1 = options.p1 > 0 ? options.p1 : 8 * area;
-  const int p2 = options.p2 > 0 ? options.p2 : 32 * area;
+  const int p1 = options.p1 > 0 ? options.p1 : 2 * area;
+  const int p2 = options.p2 > 0 ? options.p2 : 5 * area;
   const cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(
       options.min_disparity, options.num_disparities, options.block_size, p1, p2,
       options.disp12_max_diff, options.pre_filter_cap, options.uniqueness, options.speckle_window,
       options.speckle_range, openCvMode(options.mode));
   cv::Mat fixed_point;  // CV_16S, disparity * 16; invalid = (min_disparity - 1) * 16
-  sgbm->compute(left, right, fixed_point);
+  if (options.pad_left) {
+    // Constant padding: no texture to match, so a padded right pixel never wins
+    // over the true match inside the image.
+    const int pad = std::max(options.min_disparity, 0) + options.num_disparities;
+    cv::Mat padded_left, padded_right;
+    cv::copyMakeBorder(left, padded_left, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    cv::copyMakeBorder(right, padded_right, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    cv::Mat padded;
+    sgbm->compute(padded_left, padded_right, padded);
+    fixed_point = padded.colRange(pad, padded.cols).clone();
+  } else {
+    sgbm->compute(left, right, fixed_point);
+  }
   cv::Mat disparity;
   fixed_point.convertTo(disparity, CV_32F, 1.0 / 16.0);
   // Invalid and non-positive disparities become 0.

@@ -24,11 +24,11 @@ Hsv rgbToHsv(int r, int g, int b) {
   return hsv;
 }
 
-double hsvDistance(const Hsv& a, const Hsv& b) {
+double hsvDistance(const Hsv& a, const Hsv& b, double value_weight) {
   double dh = std::abs(a.h - b.h);
   dh = std::min(dh, 1.0 - dh);
   const double ds = a.s - b.s;
-  const double dv = a.v - b.v;
+  const double dv = value_weight * (a.v - b.v);
   return std::sqrt(dh * dh + ds * ds + dv * dv);
 }
 

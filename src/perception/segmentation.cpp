@@ -6,6 +6,7 @@
 #include <fvp/perception/palette.hpp>
 #include <fvp/perception/segmentation.hpp>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "depth_edges.hpp"
@@ -73,6 +74,22 @@ void growInstances(const cv::Mat& colors, cv::Mat& instances) {
   }
 }
 
+// Colour regions that no clustered pixel reached: one instance per
+// 4-connected component. Returns the next free id.
+int labelUnreached(const cv::Mat& colors, cv::Mat& instances, int next_id) {
+  for (int c = 0; c < static_cast<int>(fruitletPalette().size()); ++c) {
+    const cv::Mat unreached = (colors == c) & (instances == kUnlabelled);
+    cv::Mat components;
+    const int n = cv::connectedComponents(unreached, components, 4, CV_32S);
+    for (int v = 0; v < instances.rows; ++v)
+      for (int u = 0; u < instances.cols; ++u)
+        if (const int k = components.at<int>(v, u); k > 0)
+          instances.at<int>(v, u) = next_id + k - 1;
+    next_id += n - 1;
+  }
+  return next_id;
+}
+
 // Final CV_16UC1 labels: instances of at least `min_pixels`, renumbered 1..k
 // in id order.
 cv::Mat relabel(const cv::Mat& instances, int ids, int min_pixels) {
@@ -95,7 +112,7 @@ cv::Mat relabel(const cv::Mat& instances, int ids, int min_pixels) {
 
 }  // namespace
 
-cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold) {
+cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold, double value_weight) {
   if (bgr.type() != CV_8UC3) throw Error("segmentation: image must be 8-bit BGR");
   const auto& palette = fruitletPalette();
   std::array<Hsv, 6> reference;
@@ -109,7 +126,7 @@ cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold) {
       const Hsv hsv = rgbToHsv(row[u][2], row[u][1], row[u][0]);
       double best = hsv_threshold;
       for (std::size_t i = 0; i < reference.size(); ++i) {
-        const double d = hsvDistance(hsv, reference[i]);
+        const double d = hsvDistance(hsv, reference[i], value_weight);
         if (d <= best) {
           best = d;
           out[u] = static_cast<std::uint8_t>(i);
@@ -124,7 +141,7 @@ cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const Ste
                          const SegmentationOptions& options) {
   if (disparity.type() != CV_32FC1 || disparity.size() != bgr.size())
     throw Error("segmentation: disparity must be CV_32FC1 of the image's size");
-  const cv::Mat colors = classifyPalette(bgr, options.hsv_threshold);
+  const cv::Mat colors = classifyPalette(bgr, options.hsv_threshold, options.value_weight);
   std::array<std::vector<Pixel>, 6> pixels;
   for (int v = 0; v < colors.rows; ++v)
     for (int u = 0; u < colors.cols; ++u)
@@ -136,6 +153,7 @@ cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const Ste
   for (const auto& color_pixels : pixels)
     ids = clusterColor(color_pixels, disparity, camera, options, ids, instances);
   growInstances(colors, instances);
+  ids = labelUnreached(colors, instances, ids);
   return relabel(instances, ids, options.min_mask_pixels);
 }
 

@@ -70,9 +70,18 @@ TEST(Disparity, RecoversIntegerAndFractionalShifts) {
     const ErrorStats stats = evaluate(disparity, d, options.num_disparities);
     EXPECT_GT(stats.valid_fraction, 0.9) << "d = " << d;
     EXPECT_LT(stats.median_abs_error, 0.3) << "d = " << d;
-    // Columns without a full search range are invalid, i.e. 0.
-    EXPECT_EQ(cv::countNonZero(disparity.colRange(0, 8)), 0);
+    // Padding: columns left of num_disparities match too, where d <= u.
+    const ErrorStats band = evaluate(disparity.colRange(0, options.num_disparities), d,
+                                     static_cast<int>(std::ceil(d)) + 4);
+    EXPECT_GT(band.valid_fraction, 0.8) << "d = " << d;
+    EXPECT_LT(band.median_abs_error, 0.3) << "d = " << d;
   }
+  // Without padding, columns without a full search range are invalid, i.e. 0.
+  options.pad_left = false;
+  const Pair pair = shiftedPair(37.0);
+  const cv::Mat unpadded = computeDisparity(pair.left, pair.right, options);
+  EXPECT_EQ(cv::countNonZero(unpadded.colRange(0, options.num_disparities - 2)), 0);
+  EXPECT_LT(evaluate(unpadded, 37.0, options.num_disparities).median_abs_error, 0.3);
 }
 
 TEST(Disparity, MinimumDisparityShiftsTheRangeAndModesWork) {

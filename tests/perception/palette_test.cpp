@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fvp/perception/palette.hpp>
 #include <fvp/perception/segmentation.hpp>
 
@@ -24,6 +25,7 @@ TEST(Palette, DistanceWrapsHue) {
   EXPECT_NEAR(hsvDistance({0.95, 1, 1}, {0.05, 1, 1}), 0.1, 1e-12);
   EXPECT_NEAR(hsvDistance({0.0, 1, 1}, {0.5, 1, 1}), 0.5, 1e-12);
   EXPECT_NEAR(hsvDistance({0.2, 0.5, 0.5}, {0.2, 0.8, 0.1}), 0.5, 1e-12);
+  EXPECT_NEAR(hsvDistance({0.2, 0.5, 0.5}, {0.2, 0.8, 0.1}, 0.25), std::hypot(0.3, 0.1), 1e-12);
 }
 
 TEST(Palette, ClassifiesPaletteColoursAndRejectsOthers) {
@@ -43,6 +45,14 @@ TEST(Palette, ClassifiesPaletteColoursAndRejectsOthers) {
   EXPECT_EQ(classes.at<uint8_t>(0, 8), 255);
   EXPECT_EQ(classes.at<uint8_t>(0, 9), 0);
   EXPECT_EQ(paletteIndex("teal"), 5);
+  // Value weighted by 0.25: half-dark red is red, bark still nothing.
+  cv::Mat shaded(1, 2, CV_8UC3);
+  shaded.at<cv::Vec3b>(0, 0) = cv::Vec3b(20, 20, 126);
+  shaded.at<cv::Vec3b>(0, 1) = cv::Vec3b(40, 70, 100);
+  const cv::Mat weighted = classifyPalette(shaded, 0.15, 0.25);
+  EXPECT_EQ(weighted.at<uint8_t>(0, 0), 3);
+  EXPECT_EQ(weighted.at<uint8_t>(0, 1), 255);
+  EXPECT_EQ(classifyPalette(shaded, 0.15, 1.0).at<uint8_t>(0, 0), 255);
   EXPECT_EQ(paletteIndex("green"), -1);
 }
 

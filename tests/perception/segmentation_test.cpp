@@ -63,6 +63,20 @@ TEST(Segmentation, SameColourSameDepthIsOneInstance) {
   EXPECT_EQ(cv::countNonZero(labels), cv::countNonZero(frame.truth[0] | frame.truth[1]));
 }
 
+TEST(Segmentation, RegionsWithoutDisparityBecomeComponents) {
+  const StereoCamera camera = test::smallCamera();
+  const std::vector<test::Disc> discs{{{80, 120}, 20, kPurple, 0.35},
+                                      {{200, 120}, 20, kPurple, 0.35}};
+  test::SyntheticFrame frame = test::drawDiscs(camera, discs, kLeaf, 0.6);
+  frame.disparity.setTo(0.0f);  // e.g. closer than the SGBM range
+  const cv::Mat labels = segmentFruitlets(frame.bgr, frame.disparity, camera);
+  double max_label = 0;
+  cv::minMaxLoc(labels, nullptr, &max_label);
+  EXPECT_EQ(max_label, 2);
+  EXPECT_DOUBLE_EQ(bestIou(labels, frame.truth[0]), 1.0);
+  EXPECT_DOUBLE_EQ(bestIou(labels, frame.truth[1]), 1.0);
+}
+
 TEST(Segmentation, NothingWithoutPaletteColours) {
   const StereoCamera camera = test::smallCamera();
   const test::SyntheticFrame frame = test::drawDiscs(camera, {}, kLeaf, 0.5);

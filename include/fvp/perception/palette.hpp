@@ -16,11 +16,12 @@ struct Hsv {
 /// From 8-bit RGB.
 Hsv rgbToHsv(int r, int g, int b);
 
-/// Euclidean distance in the normalised HSV cylinder's parameter space, with
-/// hue measured around the circle: sqrt(dh^2 + ds^2 + dv^2), where
-/// dh = min(|h1 - h2|, 1 - |h1 - h2|) is in [0, 0.5]. Every channel has the
-/// same unit (a full turn of hue = full range of s or v = 1).
-double hsvDistance(const Hsv& a, const Hsv& b);
+/// Euclidean distance in the normalised HSV parameter space, with hue measured
+/// around the circle: sqrt(dh^2 + ds^2 + (w dv)^2), where
+/// dh = min(|h1 - h2|, 1 - |h1 - h2|) is in [0, 0.5] and w = value_weight.
+/// Every channel has the same unit (a full turn of hue = full range of s or
+/// v = 1). A weight below 1 tolerates shading, which changes value most.
+double hsvDistance(const Hsv& a, const Hsv& b, double value_weight = 1.0);
 
 struct PaletteColor {
   const char* name;

@@ -12,20 +12,28 @@ namespace fvp {
 
 struct SegmentationOptions {
   double hsv_threshold = 0.15;  // max hsvDistance to the nearest palette colour
-  double dbscan_eps = 0.01;     // metres
+  /// hsvDistance's weight of value (brightness). Shading (the flash falls off
+  /// towards a fruitlet's rim and onto shadowed fruitlets) changes value far
+  /// more than hue or saturation: on simulator captures a weight of 1 keeps
+  /// 89 % of true fruitlet pixels, 0.25 keeps 98 % with about 100 false
+  /// pixels per image (bark, the nearest confusable, stays out).
+  double value_weight = 0.25;
+  double dbscan_eps = 0.01;  // metres
   int dbscan_min_samples = 20;
   int min_mask_pixels = 100;  // smaller instances are dropped
   /// Points on depth edges (see CloudOptions) are not clustered: stereo
   /// smears them between foreground and background, where they would form
   /// spurious instances. They, and pixels without disparity, then take the
-  /// instance of the nearest clustered pixel of their colour region.
+  /// instance of the nearest clustered pixel of their colour region. A colour
+  /// region with no clustered pixel at all (no disparity there, e.g. closer
+  /// than the SGBM range) becomes one instance per 4-connected component.
   double discontinuity_abs = 0.004;
   double discontinuity_rel = 0.02;
 };
 
 /// Per-pixel palette index (0..5) of a BGR image, 255 where no palette colour
 /// is within the threshold. CV_8UC1.
-cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold);
+cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold, double value_weight = 1.0);
 
 /// Instance labels (CV_16UC1, 0 = background, 1..k) of a BGR left image with
 /// its disparity (CV_32FC1, invalid = 0). Labels are numbered by palette
