@@ -1,15 +1,14 @@
 // fvp-sim-capture: render stereo frames of a scene at given camera poses into
 // a capture folder.
-#include "cli.hpp"
-
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/io/pose_io.hpp>
 #include <fvp/sim/capture.hpp>
-
-#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -70,11 +69,10 @@ int main(int argc, char** argv) {
     options.render.wind = !args.has("no-wind");
     options.render.noise = !args.has("no-noise");
     options.render.threads = static_cast<int>(args.integer("threads"));
-    fvp::sim::writeSimCapture(scene, scaledCamera(scale), poses, args.get("out"), options,
-                              [](int done, int total) {
-                                std::cerr << "fvp-sim-capture: frame " << done << "/" << total
-                                          << "\n";
-                              });
+    fvp::sim::writeSimCapture(
+        scene, scaledCamera(scale), poses, args.get("out"), options, [](int done, int total) {
+          std::cerr << "fvp-sim-capture: frame " << done << "/" << total << "\n";
+        });
     return 0;
   });
 }

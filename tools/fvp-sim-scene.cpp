@@ -1,13 +1,12 @@
 // fvp-sim-scene: generate a synthetic orchard scene file.
-#include "cli.hpp"
-
 #include <fvp/core/error.hpp>
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/sim/scene.hpp>
-
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "cli.hpp"
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-sim-scene", [&] {

@@ -1,4 +1,5 @@
 // Scenes rendered into capture folders, with truth images and previews.
+#include <cmath>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
@@ -7,11 +8,8 @@
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/image_io.hpp>
 #include <fvp/sim/capture.hpp>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <cmath>
 
 namespace fvp::sim {
 namespace fs = std::filesystem;
@@ -57,9 +55,8 @@ cv::Scalar bgr(const PaletteColor& c) { return cv::Scalar(c.rgb[2], c.rgb[1], c.
 
 }  // namespace
 
-void writeSimCapture(const Scene& scene, const StereoCamera& camera,
-                     const std::vector<Pose>& poses, const fs::path& root,
-                     const CaptureOptions& options,
+void writeSimCapture(const Scene& scene, const StereoCamera& camera, const std::vector<Pose>& poses,
+                     const fs::path& root, const CaptureOptions& options,
                      const std::function<void(int, int)>& progress) {
   CaptureFolder folder = CaptureFolder::create(root, camera);
   writeGroundTruth(folder.file("ground_truth.yaml"), groundTruth(scene));
@@ -108,8 +105,7 @@ cv::Mat drawPreview(const cv::Mat& left, const Scene& scene, const StereoCamera&
     return true;
   };
   for (const Fruitlet& f : scene.fruitlets) {
-    const Eigen::Vector3d offset =
-        wind.empty() ? Eigen::Vector3d::Zero() : wind.at(f.cluster);
+    const Eigen::Vector3d offset = wind.empty() ? Eigen::Vector3d::Zero() : wind.at(f.cluster);
     const Eigen::Matrix3d R = f.axes();
     // Silhouette = convex hull of projected surface points.
     std::vector<cv::Point2f> points;
@@ -117,8 +113,8 @@ cv::Mat drawPreview(const cv::Mat& left, const Scene& scene, const StereoCamera&
     for (int i = 0; i <= 12 && visible; ++i)
       for (int j = 0; j < 24 && visible; ++j) {
         const double theta = M_PI * i / 12, phi = 2 * M_PI * j / 24;
-        const Eigen::Vector3d unit(std::sin(theta) * std::cos(phi),
-                                   std::sin(theta) * std::sin(phi), std::cos(theta));
+        const Eigen::Vector3d unit(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                   std::cos(theta));
         cv::Point2f p;
         visible = pixel(f.center + offset + R * unit.cwiseProduct(f.radii), p);
         points.push_back(p);

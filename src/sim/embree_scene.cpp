@@ -1,10 +1,9 @@
 #include "embree_scene.hpp"
 
+#include <cmath>
 #include <fvp/core/error.hpp>
 
 #include "leaf_shape.hpp"
-
-#include <cmath>
 
 namespace fvp::sim {
 namespace {
@@ -23,7 +22,8 @@ EllipsoidShape shapeOf(const Fruitlet& f) {
   e.to_unit = inv.asDiagonal() * R.transpose();
   e.normal = R * inv.cwiseProduct(inv).asDiagonal() * R.transpose();
   // Axis-aligned half extent of a rotated ellipsoid.
-  for (int i = 0; i < 3; ++i) e.half_extent[i] = (R.row(i).transpose().cwiseProduct(f.radii)).norm();
+  for (int i = 0; i < 3; ++i)
+    e.half_extent[i] = (R.row(i).transpose().cwiseProduct(f.radii)).norm();
   return e;
 }
 
@@ -121,8 +121,18 @@ void EmbreeScene::setWind(const std::vector<Eigen::Vector3d>& offsets) {
     const int group = static_cast<int>(i) - 1;
     const Eigen::Vector3d t = group == kStatic ? Eigen::Vector3d::Zero() : wind_[group];
     // 3x4 column-major: identity rotation, then the translation column.
-    const float transform[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, static_cast<float>(t.x()),
-                                 static_cast<float>(t.y()), static_cast<float>(t.z())};
+    const float transform[12] = {1,
+                                 0,
+                                 0,
+                                 0,
+                                 1,
+                                 0,
+                                 0,
+                                 0,
+                                 1,
+                                 static_cast<float>(t.x()),
+                                 static_cast<float>(t.y()),
+                                 static_cast<float>(t.z())};
     rtcSetGeometryTransform(instances_[i], 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, transform);
     rtcCommitGeometry(instances_[i]);
   }

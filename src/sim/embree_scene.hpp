@@ -4,10 +4,9 @@
 // placed in a top-level scene by an instance whose translation is the
 // cluster's wind offset of the current frame.
 
-#include <fvp/sim/scene.hpp>
-
 #include <embree3/rtcore.h>
 
+#include <fvp/sim/scene.hpp>
 #include <memory>
 #include <vector>
 
@@ -34,7 +33,7 @@ struct GeometryInfo {
   std::vector<int> objects;  // primID -> index into Scene::segments / leaves / fruitlets
   // Fruitlet geometries only; shared so that the user-geometry pointer stays valid.
   std::shared_ptr<const std::vector<EllipsoidShape>> ellipsoids;
-  std::vector<bool> pedicel;               // curve geometries: primID is a pedicel
+  std::vector<bool> pedicel;  // curve geometries: primID is a pedicel
 };
 
 class EmbreeScene {
@@ -68,8 +67,8 @@ class EmbreeScene {
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr;
   std::vector<RTCScene> parts_;
-  std::vector<RTCGeometry> instances_;  // [0] static, [k+1] cluster k
-  std::vector<int> instance_group_;     // by instance id
+  std::vector<RTCGeometry> instances_;            // [0] static, [k+1] cluster k
+  std::vector<int> instance_group_;               // by instance id
   std::vector<std::vector<GeometryInfo>> infos_;  // by group + 1, then geometry id
   std::vector<Eigen::Vector3d> wind_;
 };

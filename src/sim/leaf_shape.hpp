@@ -3,9 +3,8 @@
 // the renderer (triangle mesh): an ovate outline with a pointed tip, bent
 // along the midrib and cupped across it.
 
-#include <fvp/sim/scene.hpp>
-
 #include <cmath>
+#include <fvp/sim/scene.hpp>
 
 namespace fvp::sim {
 

@@ -1,18 +1,17 @@
 // Ray casting and shading of stereo pairs. One primary ray per pixel gives
 // colour and the exact truth; pixels on an object (or tag cell) boundary are
 // re-rendered with 2x2 supersampling; then sensor noise and 8-bit output.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/sim/renderer.hpp>
+#include <limits>
+#include <thread>
 
 #include "embree_scene.hpp"
 #include "tag_pattern.hpp"
 #include "texture.hpp"
-
-#include <algorithm>
-#include <atomic>
-#include <cmath>
-#include <limits>
-#include <thread>
 
 namespace fvp::sim {
 namespace {
@@ -23,7 +22,12 @@ using Eigen::Vector3f;
 // Nearer than this the camera's exposure keeps surfaces at full brightness;
 // beyond it the flash falls off steeply (inverse square, steepened by the
 // short exposure), so the background past ~1 m is dark.
-constexpr double kExposureDistance = 0.55;
+constexpr double kExposureDistance = 0.6;
+// Fruitlet brightness texture and shading depth (see shadeHit), and the
+// texture's feature size (0.8 mm: about 4 px at 0.35 m for SGBM's 3x3 blocks).
+constexpr float kFruitletTexture = 0.09f;
+constexpr double kFruitletShading = 0.05;
+constexpr float kFruitletTextureScale = 0.0008f;
 
 struct Sample {
   Vector3f rgb = Vector3f::Zero();  // linear 0..1
@@ -60,8 +64,8 @@ struct PixelNoise {
 // 16-bit uniforms): cheap enough for every pixel channel.
 float fastNormal(PixelNoise& rng) {
   const std::uint64_t x = rng.next();
-  const float sum = float(x & 0xffff) + float((x >> 16) & 0xffff) + float((x >> 32) & 0xffff) +
-                    float(x >> 48);
+  const float sum =
+      float(x & 0xffff) + float((x >> 16) & 0xffff) + float((x >> 32) & 0xffff) + float(x >> 48);
   return (sum / 65535.0f - 2.0f) * 1.7320508f;
 }
 
@@ -92,10 +96,13 @@ struct Renderer::Impl {
     float t;
     Vector3d normal;  // geometric, unnormalised
   };
-  /// Traces one ray and shades what it hits.
-  Sample shade(const Vector3d& origin, const Vector3d& dir, const Vector3d& light) const;
   Sample shadeHit(const Hit& hit, const Vector3d& origin, const Vector3d& dir,
                   const Vector3d& light) const;
+  /// Mean colour of four rays (a 2x2 sub-pixel grid) traced as one packet;
+  /// `direction(k)` is the camera-frame direction of ray k.
+  template <typename Direction>
+  Vector3f supersample(const Vector3d& origin, const Eigen::Matrix3d& R, const Direction& direction,
+                       const Vector3d& light) const;
   /// The primary rays of a 4x4 pixel tile as one coherent Embree packet.
   void traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light, int u0,
                  int v0, Sample* samples) const;
@@ -109,28 +116,6 @@ struct Renderer::Impl {
   TagPattern tag;
   Pose world_to_tag;
 };
-
-Sample Renderer::Impl::shade(const Vector3d& origin, const Vector3d& dir,
-                             const Vector3d& light) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = float(origin.x()), rh.ray.org_y = float(origin.y());
-  rh.ray.org_z = float(origin.z());
-  rh.ray.dir_x = float(dir.x()), rh.ray.dir_y = float(dir.y()), rh.ray.dir_z = float(dir.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xffffffffu;
-  rh.ray.flags = 0;
-  rh.ray.time = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(embree.top(), &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Sample{};
-  return shadeHit({rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
-                   Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z)},
-                  origin, dir, light);
-}
 
 Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Vector3d& dir,
                                 const Vector3d& light) const {
@@ -147,7 +132,7 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
   const double distance = to_light.norm();
   const double cosine = std::abs(n.dot(to_light) / distance);
   const double lambert = 0.1 + 0.9 * cosine;
-  const float gain = float(falloff(distance));
+  const float gain = float(falloff(distance));  // 1 within the exposure distance
 
   unsigned object = hit.primitive;
   unsigned sub = 0;
@@ -171,10 +156,15 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
     case PartKind::Fruitlet: {
       const Fruitlet& f = scene.fruitlets[info.objects[hit.primitive]];
       const auto& rgb = palette()[f.color].rgb;
-      // Uniform scaling of the palette colour keeps its hue and saturation
-      // exactly; shading and texture change only the brightness, mildly.
-      const float v = float(0.80 + 0.18 * cosine) *
-                      (0.92f + 0.08f * solidTexture(r.x(), r.y(), r.z(), 0.0012f));
+      // Segmentation assigns pixels to the nearest palette colour in HSV
+      // within 0.15 (DESIGN.md section 3). Every palette colour has V = 1, so
+      // scaling the colour uniformly keeps hue and saturation exactly and
+      // moves a pixel away from all palette colours alike: texture and
+      // shading live in V only, within [~0.86, 1] inside the exposure distance.
+      const float texture = std::clamp(
+          2.0f * solidTexture(r.x(), r.y(), r.z(), kFruitletTextureScale) - 0.5f, 0.0f, 1.0f);
+      const float v = float(1.0 - kFruitletShading * (1.0 - cosine)) *
+                      (1.0f - kFruitletTexture * (1.0f - texture));
       albedo = Vector3f(rgb[0], rgb[1], rgb[2]) * (v / 255.0f);
       s.fruitlet = f.id;
       break;
@@ -196,8 +186,44 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
   return s;
 }
 
-void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose,
-                               const Vector3d& light, int u0, int v0, Sample* samples) const {
+template <typename Direction>
+Vector3f Renderer::Impl::supersample(const Vector3d& origin, const Eigen::Matrix3d& R,
+                                     const Direction& direction, const Vector3d& light) const {
+  RTCRayHit4 rh;
+  alignas(16) int valid[4] = {-1, -1, -1, -1};
+  Vector3d dirs[4];
+  for (int k = 0; k < 4; ++k) {
+    dirs[k] = R * direction(k).normalized();
+    rh.ray.org_x[k] = float(origin.x());
+    rh.ray.org_y[k] = float(origin.y());
+    rh.ray.org_z[k] = float(origin.z());
+    rh.ray.dir_x[k] = float(dirs[k].x());
+    rh.ray.dir_y[k] = float(dirs[k].y());
+    rh.ray.dir_z[k] = float(dirs[k].z());
+    rh.ray.tnear[k] = 0.0f;
+    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    rh.ray.mask[k] = 0xffffffffu;
+    rh.ray.flags[k] = 0;
+    rh.ray.time[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect4(valid, embree.top(), &context, &rh);
+  Vector3f sum = Vector3f::Zero();
+  for (int k = 0; k < 4; ++k)
+    if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
+      sum += shadeHit({rh.hit.instID[0][k], rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k],
+                       Vector3d(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k])},
+                      origin, dirs[k], light)
+                 .rgb;
+  return 0.25f * sum;
+}
+
+void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light,
+                               int u0, int v0, Sample* samples) const {
   const int W = camera.width(), H = camera.height();
   const Eigen::Matrix3d R = pose.linear();
   const Vector3d origin = pose.translation();
@@ -244,8 +270,8 @@ void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose,
 }
 
 void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
-                                 const Vector3d& light, const RenderOptions& options,
-                                 int threads, std::uint64_t noise_seed, int side, cv::Mat& image,
+                                 const Vector3d& light, const RenderOptions& options, int threads,
+                                 std::uint64_t noise_seed, int side, cv::Mat& image,
                                  StereoFrame* truth) const {
   const int W = camera.width(), H = camera.height();
   const Eigen::Matrix3d R = pose.linear();
@@ -289,11 +315,12 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
                         (v > 0 && samples[std::size_t(v - 1) * W + u].key != s.key) ||
                         (v + 1 < H && samples[std::size_t(v + 1) * W + u].key != s.key);
       if (edge && options.antialias) {
-        rgb.setZero();
-        for (double du : {-0.25, 0.25})
-          for (double dv : {-0.25, 0.25})
-            rgb += shade(origin, R * direction(u + du, v + dv).normalized(), light).rgb;
-        rgb *= 0.25f;
+        rgb = supersample(
+            origin, R,
+            [&](int k) {
+              return direction(u + (k & 1 ? 0.25 : -0.25), v + (k & 2 ? 0.25 : -0.25));
+            },
+            light);
       }
       for (int c = 0; c < 3; ++c) {
         float value = rgb[c] * 255.0f;
@@ -324,8 +351,8 @@ StereoFrame Renderer::render(const StereoCamera& camera, const Pose& left_to_wor
                              Rng& rng) {
   impl_->embree.setWind(wind);
   const std::uint64_t noise_seed = options.noise ? rng.next() : 0;
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::thread::hardware_concurrency());
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, threads);
   // One flash midway between the lenses lights both images.
   const Vector3d light = left_to_world * Vector3d(0.5 * camera.baseline(), 0, 0);

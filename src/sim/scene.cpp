@@ -6,18 +6,24 @@ namespace fvp::sim {
 
 std::string toString(Topology topology) {
   switch (topology) {
-    case Topology::Spindle: return "spindle";
-    case Topology::CentralLeader: return "central-leader";
-    case Topology::BiAxis: return "bi-axis";
+    case Topology::Spindle:
+      return "spindle";
+    case Topology::CentralLeader:
+      return "central-leader";
+    case Topology::BiAxis:
+      return "bi-axis";
   }
   return "?";
 }
 
 std::string toString(Foliage foliage) {
   switch (foliage) {
-    case Foliage::Low: return "low";
-    case Foliage::Medium: return "medium";
-    case Foliage::High: return "high";
+    case Foliage::Low:
+      return "low";
+    case Foliage::Medium:
+      return "medium";
+    case Foliage::High:
+      return "high";
   }
   return "?";
 }
@@ -80,8 +86,7 @@ GroundTruth groundTruth(const Scene& scene) {
 }
 
 Pose frontalView(const Scene& scene, double distance) {
-  const Eigen::Vector3d target =
-      scene.clusters.at(scene.target_cluster).center(scene.fruitlets);
+  const Eigen::Vector3d target = scene.clusters.at(scene.target_cluster).center(scene.fruitlets);
   return lookAt(target - distance * Eigen::Vector3d::UnitY(), target, Eigen::Vector3d::UnitZ());
 }
 

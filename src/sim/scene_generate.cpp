@@ -2,16 +2,15 @@
 // tapered segments, spurs with leaf rosettes along the laterals, leafy shoots,
 // fruitlet clusters at some spurs (the target on the robot side, y < 0, with
 // neighbours 5-30 cm away) and the AprilTag hanging beside the target.
-#include <fvp/core/error.hpp>
-#include <fvp/core/rng.hpp>
-#include <fvp/sim/scene.hpp>
-
-#include "leaf_shape.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <fvp/core/error.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/sim/scene.hpp>
 #include <optional>
+
+#include "leaf_shape.hpp"
 
 namespace fvp::sim {
 namespace {
@@ -43,9 +42,12 @@ struct FoliageParams {
 
 FoliageParams foliageParams(Foliage foliage) {
   switch (foliage) {
-    case Foliage::Low: return {2, 4, 0.06, 0.25, 0};
-    case Foliage::Medium: return {4, 6, 0.035, 0.35, 1};
-    case Foliage::High: return {6, 8, 0.022, 0.45, 2};
+    case Foliage::Low:
+      return {2, 4, 0.06, 0.25, 0};
+    case Foliage::Medium:
+      return {4, 6, 0.035, 0.35, 1};
+    case Foliage::High:
+      return {6, 8, 0.022, 0.45, 2};
   }
   return {4, 6, 0.035, 0.35, 1};
 }
@@ -87,9 +89,15 @@ class TreeBuilder {
 
   void build() {
     switch (scene_.topology) {
-      case Topology::Spindle: buildSpindle(); break;
-      case Topology::CentralLeader: buildCentralLeader(); break;
-      case Topology::BiAxis: buildBiAxis(); break;
+      case Topology::Spindle:
+        buildSpindle();
+        break;
+      case Topology::CentralLeader:
+        buildCentralLeader();
+        break;
+      case Topology::BiAxis:
+        buildBiAxis();
+        break;
     }
     for (Branch& b : branches_) addSegments(b);
     const FoliageParams params = foliageParams(scene_.foliage);
@@ -165,14 +173,12 @@ class TreeBuilder {
   }
 
   void buildSpindle() {
-    const Branch leader =
-        grow({0, 0, 0}, kUp, 2.6, 0.035, 0.008, 13, 0.04, 0.0, false);
+    const Branch leader = grow({0, 0, 0}, kUp, 2.6, 0.035, 0.008, 13, 0.04, 0.0, false);
     addLaterals(leader, static_cast<int>(rng_.integer(15, 20)), 0.22, 0.9, 0.55, 0.3, 0.012);
   }
 
   void buildCentralLeader() {
-    const Branch leader =
-        grow({0, 0, 0}, kUp, 2.3, 0.045, 0.008, 12, 0.03, 0.0, false);
+    const Branch leader = grow({0, 0, 0}, kUp, 2.3, 0.045, 0.008, 12, 0.03, 0.0, false);
     const double tiers[3] = {0.32, 0.52, 0.72};
     const double lengths[3] = {0.85, 0.7, 0.5};
     for (int t = 0; t < 3; ++t) {
@@ -486,8 +492,7 @@ class TreeBuilder {
       if (added == count) break;
       Spur& s = spurs_[index];
       bool crowded = false;
-      for (const Cluster& c : scene_.clusters)
-        crowded = crowded || (c.spur - s.tip).norm() < 0.06;
+      for (const Cluster& c : scene_.clusters) crowded = crowded || (c.spur - s.tip).norm() < 0.06;
       if (!crowded && addCluster(s)) ++added;
     }
   }

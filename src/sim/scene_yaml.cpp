@@ -1,14 +1,13 @@
 // Scene YAML. Written by hand (not through YAML::Emitter) so that bulky parts
 // (segments, leaves) are one flow list per line and every number is the
 // shortest text that reads back to the same double.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/sim/scene.hpp>
-
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 namespace fvp::sim {
@@ -29,8 +28,8 @@ std::string vec(const Eigen::Vector3d& v) {
 }
 
 std::string quat(const Eigen::Quaterniond& q) {
-  return "{w: " + num(q.w()) + ", x: " + num(q.x()) + ", y: " + num(q.y()) + ", z: " +
-         num(q.z()) + "}";
+  return "{w: " + num(q.w()) + ", x: " + num(q.x()) + ", y: " + num(q.y()) + ", z: " + num(q.z()) +
+         "}";
 }
 
 }  // namespace
@@ -151,15 +150,17 @@ std::string sceneToYaml(const Scene& scene) {
          "# group = wind group (-1 static, k = moves with cluster k)\n";
   out << "segments:\n";
   for (const Segment& s : scene.segments)
-    out << "  - " << list({s.a.x(), s.a.y(), s.a.z(), s.radius_a, s.b.x(), s.b.y(), s.b.z(),
-                           s.radius_b, double(s.group), s.pedicel ? 1.0 : 0.0})
+    out << "  - "
+        << list({s.a.x(), s.a.y(), s.a.z(), s.radius_a, s.b.x(), s.b.y(), s.b.z(), s.radius_b,
+                 double(s.group), s.pedicel ? 1.0 : 0.0})
         << "\n";
   out << "# leaves: [base xyz, direction xyz, normal xyz, length, width, curl, shade, group]\n";
   out << "leaves:\n";
   for (const Leaf& l : scene.leaves)
-    out << "  - " << list({l.base.x(), l.base.y(), l.base.z(), l.direction.x(), l.direction.y(),
-                           l.direction.z(), l.normal.x(), l.normal.y(), l.normal.z(), l.length,
-                           l.width, l.curl, l.shade, double(l.group)})
+    out << "  - "
+        << list({l.base.x(), l.base.y(), l.base.z(), l.direction.x(), l.direction.y(),
+                 l.direction.z(), l.normal.x(), l.normal.y(), l.normal.z(), l.length, l.width,
+                 l.curl, l.shade, double(l.group)})
         << "\n";
   return out.str();
 }

@@ -1,9 +1,9 @@
 #include "tag_pattern.hpp"
 
-#include <fvp/core/error.hpp>
-
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
+
+#include <fvp/core/error.hpp>
 
 namespace fvp::sim {
 

@@ -1,7 +1,6 @@
-#include <fvp/sim/wind.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/sim/wind.hpp>
 
 namespace fvp::sim {
 

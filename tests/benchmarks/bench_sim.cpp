@@ -1,8 +1,8 @@
 // Rendering speed: the closed loop renders dozens of stereo pairs per trial.
+#include <benchmark/benchmark.h>
+
 #include <fvp/sim/renderer.hpp>
 #include <fvp/sim/scene.hpp>
-
-#include <benchmark/benchmark.h>
 
 namespace {
 
@@ -39,13 +39,23 @@ void BM_BuildRenderer(benchmark::State& state) {
 
 void BM_GenerateScene(benchmark::State& state) {
   std::uint64_t seed = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(generateScene(Topology::Spindle, Foliage::High, ++seed));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(generateScene(Topology::Spindle, Foliage::High, ++seed));
 }
 
 }  // namespace
 
-BENCHMARK(BM_RenderStereoPairMedium)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_RenderStereoPairHigh)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_RenderStereoPairMediumNoAA)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_RenderStereoPairMedium)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_RenderStereoPairHigh)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_RenderStereoPairMediumNoAA)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_BuildRenderer)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_GenerateScene)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();

@@ -1,13 +1,13 @@
 // A rendered capture folder reads back through fvp::io.
+#include <gtest/gtest.h>
+
+#include <fvp/core/yaml.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/disparity_io.hpp>
 #include <fvp/io/image_io.hpp>
-#include <fvp/core/yaml.hpp>
 #include <fvp/sim/capture.hpp>
 
 #include "sim_test_support.hpp"
-
-#include <gtest/gtest.h>
 
 namespace fvp::sim {
 namespace {
@@ -39,9 +39,9 @@ TEST(SimCapture, WritesAValidCaptureFolderWithTruth) {
   ASSERT_TRUE(truth.tag.has_value());
   EXPECT_EQ(truth.tag->id, scene.tag.id);
 
-  for (const char* stream : {"truth/depth/000001.tiff", "truth/disparity/000001.tiff",
-                             "truth/instances/000001.png", "preview/000000.png",
-                             "truth/instances.yaml", "truth/wind.yaml"})
+  for (const char* stream :
+       {"truth/depth/000001.tiff", "truth/disparity/000001.tiff", "truth/instances/000001.png",
+        "preview/000000.png", "truth/instances.yaml", "truth/wind.yaml"})
     EXPECT_TRUE(fs::exists(root / stream)) << stream;
   const cv::Mat disparity = readDisparity(root / "truth/disparity/000000.tiff");
   const cv::Mat mask = readMask(root / "truth/instances/000000.png");

@@ -1,11 +1,11 @@
 // The renderer against analytic truth.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <fvp/sim/renderer.hpp>
 
 #include "sim_test_support.hpp"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
 
 namespace fvp::sim {
 namespace {
@@ -126,8 +126,8 @@ TEST(SimRender, FaceOnMaskMinorAxisIsFocalTimesDiameterOverDepth) {
 
 TEST(SimRender, BothImagesShareOneFlashAndShiftByTheDisparity) {
   const Vector3d centre(0, 0, 1);
-  const Scene scene = test::bareScene(
-      {test::makeFruitlet(centre, Vector3d(0.006, 0.006, 0.0065), Eigen::Quaterniond::Identity(), 2)});
+  const Scene scene = test::bareScene({test::makeFruitlet(centre, Vector3d(0.006, 0.006, 0.0065),
+                                                          Eigen::Quaterniond::Identity(), 2)});
   const StereoCamera camera = croppedCamera(400, 200);
   const Pose pose = test::lookingAlongY(centre - Vector3d(0.03, 0.35, 0));  // flash in line
   Rng rng(3);
@@ -145,11 +145,22 @@ TEST(SimRender, BothImagesShareOneFlashAndShiftByTheDisparity) {
     }
     return best_u;
   };
-  // The surface point facing the flash is lit alike in both views.
+  // The same surface patch is lit alike in both views: 7x7 window means at
+  // corresponding positions (right position interpolated to sub-pixel).
   const int ul = int(std::lround(left.x()));
-  const int ur = int(std::lround(left.x() - disparity));
+  const double ur = ul - frame.disparity.at<float>(v, ul);
+  auto windowMean = [&](const cv::Mat& image, int u0, int k) {
+    double sum = 0;
+    for (int dv = -3; dv <= 3; ++dv)
+      for (int du = -3; du <= 3; ++du) sum += image.at<cv::Vec3b>(v + dv, u0 + du)[k];
+    return sum / 49;
+  };
+  const int ur0 = int(std::floor(ur));
+  const double w = ur - ur0;
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(frame.left.at<cv::Vec3b>(v, ul)[k], frame.right.at<cv::Vec3b>(v, ur)[k], 4);
+    EXPECT_NEAR(windowMean(frame.left, ul, k),
+                (1 - w) * windowMean(frame.right, ur0, k) + w * windowMean(frame.right, ur0 + 1, k),
+                2.0);
   // The brightest point faces the flash: the sphere point toward the light,
   // seen by both cameras, shifted by its own disparity.
   const Vector3d light = pose * Vector3d(0.03, 0, 0);
@@ -159,31 +170,65 @@ TEST(SimRender, BothImagesShareOneFlashAndShiftByTheDisparity) {
   EXPECT_GT(disparity, 290);
 }
 
-TEST(SimRender, FruitletsKeepTheirPaletteHue) {
-  const Vector3d centre(0, 0, 1);
-  const Scene scene = test::bareScene(
-      {test::makeFruitlet(centre, Vector3d(0.006, 0.006, 0.0065), Eigen::Quaterniond::Identity(), 0),
-       test::makeFruitlet(centre + Vector3d(0.015, 0, 0), Vector3d(0.006, 0.006, 0.0065),
-                          Eigen::Quaterniond::Identity(), 4)});
-  const StereoCamera camera = croppedCamera(240, 160);
-  const Pose pose = test::lookingAlongY(centre - Vector3d(-0.0075, 0.35, 0));
-  Rng rng(4);
-  RenderOptions options = exact();
-  options.antialias = false;
-  const StereoFrame frame = renderStereo(scene, camera, pose, options, rng);
-  for (int v = 0; v < camera.height(); ++v)
-    for (int u = 0; u < camera.width(); ++u) {
-      const int id = frame.instances.at<std::uint16_t>(v, u);
-      if (!id) continue;
-      const auto& rgb = palette()[scene.fruitlets[id - 1].color].rgb;
-      const cv::Vec3b p = frame.left.at<cv::Vec3b>(v, u);
-      // A uniformly scaled palette colour: channel ratios equal up to rounding.
-      const double scale = p[2] / double(rgb[0]);
-      EXPECT_GT(scale, 0.7);
-      EXPECT_LE(scale, 1.0);
-      EXPECT_NEAR(p[1], rgb[1] * scale, 1.5);
-      EXPECT_NEAR(p[0], rgb[2] * scale, 1.5);
-    }
+// HSV in [0,1]^3 (hue in turns), independent of the renderer.
+Vector3d hsv(double r, double g, double b) {
+  const double mx = std::max({r, g, b}), mn = std::min({r, g, b}), d = mx - mn;
+  double h = 0;
+  if (d > 0) {
+    if (mx == r)
+      h = std::fmod((g - b) / d + 6, 6);
+    else if (mx == g)
+      h = (b - r) / d + 2;
+    else
+      h = (r - g) / d + 4;
+  }
+  return {h / 6, mx > 0 ? d / mx : 0, mx};
+}
+
+double hsvDistance(const Vector3d& a, const Vector3d& b) {
+  double dh = std::abs(a.x() - b.x());
+  dh = std::min(dh, 1 - dh);
+  return std::sqrt(dh * dh + (a - b).tail<2>().squaredNorm());
+}
+
+// Segmentation (DESIGN.md section 3) assigns a pixel to the nearest palette
+// colour in HSV within 0.15: every noise-free fruitlet pixel must qualify.
+TEST(SimRender, FruitletPixelsStayWithinTheSegmentationThresholdOfTheirColour) {
+  std::vector<Fruitlet> fruitlets;
+  for (int c = 0; c < 6; ++c)
+    fruitlets.push_back(test::makeFruitlet(Vector3d(0.016 * (c - 2.5), 0, 1),
+                                           Vector3d(0.006, 0.006, 0.0065),
+                                           Eigen::Quaterniond::Identity(), c));
+  const Scene scene = test::bareScene(fruitlets);
+  const StereoCamera camera = croppedCamera(400, 120);
+  for (double distance : {0.3, 0.5}) {
+    const Pose pose = test::lookingAlongY(Vector3d(0, -distance, 1));
+    Rng rng(4);
+    RenderOptions options = exact();
+    options.antialias = false;
+    const StereoFrame frame = renderStereo(scene, camera, pose, options, rng);
+    int pixels = 0;
+    for (int v = 0; v < camera.height(); ++v)
+      for (int u = 0; u < camera.width(); ++u) {
+        const int id = frame.instances.at<std::uint16_t>(v, u);
+        if (!id) continue;
+        ++pixels;
+        const auto& rgb = palette()[scene.fruitlets[id - 1].color].rgb;
+        const cv::Vec3b p = frame.left.at<cv::Vec3b>(v, u);
+        const Vector3d seen = hsv(p[2] / 255.0, p[1] / 255.0, p[0] / 255.0);
+        const Vector3d truth = hsv(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+        ASSERT_LT(hsvDistance(seen, truth), 0.15)
+            << "colour " << palette()[scene.fruitlets[id - 1].color].name;
+        double nearest_other = 1e9;
+        for (const auto& other : palette())
+          if (&other.rgb != &rgb)
+            nearest_other = std::min(
+                nearest_other, hsvDistance(seen, hsv(other.rgb[0] / 255.0, other.rgb[1] / 255.0,
+                                                     other.rgb[2] / 255.0)));
+        EXPECT_GT(nearest_other, hsvDistance(seen, truth));
+      }
+    EXPECT_GT(pixels, 6 * 500);
+  }
 }
 
 TEST(SimRender, SameSeedSameImagesNoiseAndWindFollowTheSeed) {
@@ -239,8 +284,8 @@ TEST(SimWind, OffsetsAreTypicallyThreeToFiveMillimetresAndAtMostOneCentimetre) {
 
 TEST(SimRender, WindMovesAClusterRigidly) {
   const Vector3d centre(0, 0, 1);
-  const Scene scene = test::bareScene(
-      {test::makeFruitlet(centre, Vector3d(0.005, 0.005, 0.0055), Eigen::Quaterniond::Identity(), 0)});
+  const Scene scene = test::bareScene({test::makeFruitlet(centre, Vector3d(0.005, 0.005, 0.0055),
+                                                          Eigen::Quaterniond::Identity(), 0)});
   const StereoCamera camera = croppedCamera(240, 200);
   const Pose pose = test::lookingAlongY(centre - Vector3d(0, 0.3, 0));
   Renderer renderer(scene);

@@ -1,11 +1,10 @@
 // Scene generation and the scene file.
-#include <fvp/core/error.hpp>
-#include <fvp/core/atomic_write.hpp>
-#include <fvp/sim/scene.hpp>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
+#include <fvp/sim/scene.hpp>
 #include <set>
 
 namespace fvp::sim {
@@ -98,7 +97,8 @@ TEST(SimScene, TopologiesDiffer) {
   auto leadersAt = [](const Scene& s, double x) {
     int n = 0;
     for (const Segment& seg : s.segments)
-      if (seg.radius_a > 0.012 && std::abs(seg.a.z() - 1.5) < 0.15 && std::abs(seg.a.x() - x) < 0.12)
+      if (seg.radius_a > 0.012 && std::abs(seg.a.z() - 1.5) < 0.15 &&
+          std::abs(seg.a.x() - x) < 0.12)
         ++n;
     return n;
   };

@@ -2,10 +2,9 @@
 // Small hand-made scenes and cameras for the sim tests: with nothing but a few
 // fruitlets (or a tag) in view, the analytic truth is complete.
 
+#include <cmath>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/sim/scene.hpp>
-
-#include <cmath>
 #include <optional>
 
 namespace fvp::sim::test {

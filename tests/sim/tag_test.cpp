@@ -1,16 +1,14 @@
 // libapriltag finds the rendered tag where the scene put it.
-#include <fvp/sim/renderer.hpp>
-
-#include "sim_test_support.hpp"
-
 #include <apriltag/apriltag.h>
 #include <apriltag/apriltag_pose.h>
 #include <apriltag/tag36h11.h>
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fvp/sim/renderer.hpp>
 #include <optional>
+
+#include "sim_test_support.hpp"
 
 namespace fvp::sim {
 namespace {

@@ -1,11 +1,10 @@
 // Whole trees: every topology x foliage renders; high foliage hides fruitlets.
-#include <fvp/sim/renderer.hpp>
-
-#include "sim_test_support.hpp"
-
 #include <gtest/gtest.h>
 
+#include <fvp/sim/renderer.hpp>
 #include <map>
+
+#include "sim_test_support.hpp"
 
 namespace fvp::sim {
 namespace {
@@ -57,8 +56,10 @@ TEST(SimTreeRender, HighFoliagePartlyHidesTargetFruitletsFromTheFront) {
     bare.leaves.clear();
     const Pose pose = frontalView(scene, 0.35);
     Rng rng(1);
-    const auto with_leaves = pixelsPerFruitlet(renderStereo(scene, camera, pose, options, rng).instances);
-    const auto without = pixelsPerFruitlet(renderStereo(bare, camera, pose, options, rng).instances);
+    const auto with_leaves =
+        pixelsPerFruitlet(renderStereo(scene, camera, pose, options, rng).instances);
+    const auto without =
+        pixelsPerFruitlet(renderStereo(bare, camera, pose, options, rng).instances);
     int hidden = 0;
     for (int id : scene.clusters[scene.target_cluster].fruitlets) {
       const int free = without.count(id) ? without.at(id) : 0;

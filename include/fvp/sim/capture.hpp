@@ -15,16 +15,14 @@
 // with CaptureOptions::preview also:
 //   preview/NNNNNN.png           left image with ground-truth fruitlet outlines
 
+#include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/sim/renderer.hpp>
 #include <fvp/sim/scene.hpp>
-
 #include <opencv2/core.hpp>
-
-#include <cstdint>
-#include <filesystem>
-#include <functional>
 #include <vector>
 
 namespace fvp::sim {
@@ -38,9 +36,8 @@ struct CaptureOptions {
 };
 
 /// Renders every pose; calls `progress(i, n)` after each frame when given.
-void writeSimCapture(const Scene& scene, const StereoCamera& camera,
-                     const std::vector<Pose>& poses, const std::filesystem::path& folder,
-                     const CaptureOptions& options,
+void writeSimCapture(const Scene& scene, const StereoCamera& camera, const std::vector<Pose>& poses,
+                     const std::filesystem::path& folder, const CaptureOptions& options,
                      const std::function<void(int, int)>& progress = {});
 
 /// The left image with each fruitlet's ground-truth silhouette outlined in its

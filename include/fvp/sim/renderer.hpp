@@ -9,21 +9,19 @@
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/sim/scene.hpp>
 #include <fvp/sim/wind.hpp>
-
-#include <opencv2/core.hpp>
-
 #include <memory>
+#include <opencv2/core.hpp>
 #include <vector>
 
 namespace fvp::sim {
 
 struct RenderOptions {
-  bool wind = true;       // displace each cluster rigidly (WindModel)
-  bool noise = true;      // Gaussian sensor noise on the 8-bit images
+  bool wind = true;          // displace each cluster rigidly (WindModel)
+  bool noise = true;         // Gaussian sensor noise on the 8-bit images
   double noise_sigma = 2.0;  // grey levels
-  bool antialias = true;  // 2x2 supersampling of pixels on object edges
-  bool truth = true;      // fill depth/disparity/instances of StereoFrame
-  int threads = 0;        // 0 = std::thread::hardware_concurrency()
+  bool antialias = true;     // 2x2 supersampling of pixels on object edges
+  bool truth = true;         // fill depth/disparity/instances of StereoFrame
+  int threads = 0;           // 0 = std::thread::hardware_concurrency()
   WindModel wind_model;
 };
 

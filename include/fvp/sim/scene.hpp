@@ -8,16 +8,14 @@
 // cluster sits on the -y face of the canopy, the tag faces -y, and a camera
 // looking at the target looks roughly along +y (see frontalView()).
 
-#include <fvp/core/pose.hpp>
-#include <fvp/io/ground_truth_io.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <fvp/core/pose.hpp>
+#include <fvp/io/ground_truth_io.hpp>
 #include <string>
 #include <vector>
 
