@@ -9,9 +9,10 @@
 
 namespace {
 
-fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args) {
-  fvp::SgbmOptions o;
-  o.min_disparity = static_cast<int>(args.integer("min-disparity"));
+fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args, const fvp::StereoCamera& camera) {
+  fvp::SgbmOptions o = fvp::sgbmOptionsFor(camera, args.number("max-depth"));
+  if (args.get("min-disparity") != "auto")
+    o.min_disparity = static_cast<int>(args.integer("min-disparity"));
   o.num_disparities = static_cast<int>(args.integer("num-disparities"));
   o.block_size = static_cast<int>(args.integer("block-size"));
   o.p1 = static_cast<int>(args.integer("p1"));
@@ -22,12 +23,14 @@ fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args) {
   o.disp12_max_diff = static_cast<int>(args.integer("disp12-max-diff"));
   o.mode = fvp::sgbmModeFromName(args.get("mode"));
   o.pad_left = args.integer("pad-left") != 0;
+  o.min_brightness = args.number("min-brightness");
   return o;
 }
 
-void process(const std::filesystem::path& root, const fvp::SgbmOptions& options,
-             bool missing_only) {
+void process(const std::filesystem::path& root, const fvp::cli::Args& args) {
   const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
+  const fvp::SgbmOptions options = sgbmOptions(args, capture.camera());
+  const bool missing_only = args.has("missing-only");
   const auto frames = capture.frames(fvp::Stream::LeftImage);
   if (frames.empty()) throw fvp::Error(root, "no left images");
   int written = 0;
@@ -50,7 +53,9 @@ int main(int argc, char** argv) {
                         "Computes disparities/NNNNNN.tiff (32-bit float pixels, 0 = invalid) from\n"
                         "images/left and images/right with OpenCV StereoSGBM.");
     args.positionals("CAPTURE", 1, -1, "capture folders")
-        .option("min-disparity", "0", "smallest disparity searched (pixels)")
+        .option("min-disparity", "auto",
+                "smallest disparity searched (pixels); auto = fx*baseline/max-depth")
+        .option("max-depth", "1.0", "farthest depth searched when min-disparity is auto (m)")
         .option("num-disparities", "320", "disparity range, a multiple of 16")
         .option("block-size", "3", "matched block size (odd)")
         .option("p1", "0", "SGBM penalty P1 (0 = 2*channels*block^2)")
@@ -60,12 +65,11 @@ int main(int argc, char** argv) {
         .option("speckle-range", "2", "speckle filter disparity range")
         .option("disp12-max-diff", "1", "left-right consistency tolerance (pixels, -1 = off)")
         .option("mode", "sgbm", "sgbm, hh, 3way or hh4")
+        .option("min-brightness", "12", "darker pixels (5x5 mean grey) are invalid (0 = off)")
         .option("pad-left", "1", "1: pad images so the leftmost columns get disparities too")
         .flag("missing-only", "skip frames that already have a disparity map");
     args.parse(argc, argv);
-    const fvp::SgbmOptions options = sgbmOptions(args);
-    const bool missing_only = args.has("missing-only");
     return fvp::cli::forEachFolder("fvp-disparity", args.positional(),
-                                   [&](const auto& root) { process(root, options, missing_only); });
+                                   [&](const auto& root) { process(root, args); });
   });
 }

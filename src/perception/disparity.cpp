@@ -1,8 +1,10 @@
 #include <algorithm>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/perception/disparity.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace fvp {
 
@@ -12,6 +14,13 @@ SgbmOptions::Mode sgbmModeFromName(const std::string& name) {
   if (name == "3way") return SgbmOptions::Mode::Sgbm3Way;
   if (name == "hh4") return SgbmOptions::Mode::Hh4;
   throw Error("unknown SGBM mode '" + name + "' (sgbm, hh, 3way, hh4)");
+}
+
+SgbmOptions sgbmOptionsFor(const StereoCamera& camera, double max_depth) {
+  if (!(max_depth > 0)) throw Error("SGBM: the maximum depth must be positive");
+  SgbmOptions options;
+  options.min_disparity = static_cast<int>(std::floor(camera.disparityFromDepth(max_depth)));
+  return options;
 }
 
 namespace {
@@ -74,6 +83,15 @@ cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOp
   const double floor = std::max(options.min_disparity, 0);
   disparity.setTo(0.0f, disparity < floor);
   disparity.setTo(0.0f, disparity <= 0.0f);
+  if (options.min_brightness > 0) {
+    cv::Mat grey;
+    if (left.channels() == 3)
+      cv::cvtColor(left, grey, cv::COLOR_BGR2GRAY);
+    else
+      grey = left.clone();  // blurred below; never touch the caller's image
+    cv::blur(grey, grey, cv::Size(5, 5));
+    disparity.setTo(0.0f, grey < options.min_brightness);
+  }
   return disparity;
 }
 

@@ -86,6 +86,7 @@ TEST(Disparity, RecoversIntegerAndFractionalShifts) {
 
 TEST(Disparity, MinimumDisparityShiftsTheRangeAndModesWork) {
   const Pair pair = shiftedPair(37.0);
+  const cv::Mat original = pair.left.clone();
   SgbmOptions options;
   options.min_disparity = 24;
   options.num_disparities = 32;
@@ -93,12 +94,27 @@ TEST(Disparity, MinimumDisparityShiftsTheRangeAndModesWork) {
     options.mode = mode;
     const cv::Mat disparity = computeDisparity(pair.left, pair.right, options);
     const ErrorStats stats = evaluate(disparity, 37.0, 56);
-    EXPECT_GT(stats.valid_fraction, 0.9);
-    EXPECT_LT(stats.median_abs_error, 0.3);
+    EXPECT_GT(stats.valid_fraction, 0.9) << "mode " << static_cast<int>(mode);
+    EXPECT_LT(stats.median_abs_error, 0.3) << "mode " << static_cast<int>(mode);
     double lo = 0;
     cv::minMaxLoc(disparity, &lo, nullptr, nullptr, nullptr, disparity > 0);
     EXPECT_GE(lo, 24.0);
   }
+  EXPECT_EQ(cv::norm(original, pair.left, cv::NORM_INF), 0.0);  // inputs untouched
+}
+
+TEST(Disparity, DarkPixelsAreInvalidAndRangeFollowsCamera) {
+  Pair pair = shiftedPair(30.0);
+  pair.left(cv::Rect(150, 30, 40, 30)).setTo(cv::Scalar(4));
+  pair.right(cv::Rect(120, 30, 40, 30)).setTo(cv::Scalar(4));
+  SgbmOptions options;
+  options.num_disparities = 64;
+  const cv::Mat disparity = computeDisparity(pair.left, pair.right, options);
+  EXPECT_EQ(cv::countNonZero(disparity(cv::Rect(154, 34, 32, 22))), 0);
+  EXPECT_GT(cv::countNonZero(disparity(cv::Rect(200, 30, 40, 30))), 1000);
+  // Field camera: fx * b = 104.4 px m, so 1 m is disparity 104.4.
+  EXPECT_EQ(sgbmOptionsFor(StereoCamera::fieldDefault()).min_disparity, 104);
+  EXPECT_EQ(sgbmOptionsFor(StereoCamera::fieldDefault(), 0.5).min_disparity, 208);
 }
 
 TEST(Disparity, RejectsBadSettings) {

@@ -2,6 +2,7 @@
 // Stereo disparity of a rectified pair with OpenCV's semi-global block
 // matching, with the reference parameters of DESIGN.md section 3.
 
+#include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -33,7 +34,19 @@ struct SgbmOptions {
   /// on the left by that much lets those columns match every disparity that
   /// stays inside the right image (d <= u) instead.
   bool pad_left = true;
+  /// Pixels whose 5x5 mean grey level in the left image is below this are
+  /// invalid (0 = keep all). Beyond the flash's reach the scene is black and
+  /// SGBM matches sensor noise there: on simulator captures 46 % of the points
+  /// estimated within 0.6 m lay on empty background; with 12, 3 %.
+  double min_brightness = 12;
 };
+
+/// The defaults with min_disparity chosen for `camera` so that 320
+/// disparities cover depths from `max_depth` down to fx*b/(min + 320): for the
+/// field camera (fx*b = 104.4 px m) and 1 m, 104..424 px, i.e. 0.25..1 m,
+/// which holds every point the map integrates (<= 0.6 m) and fruitlets closer
+/// than the 0.33 m that disparities from 0 would reach.
+SgbmOptions sgbmOptionsFor(const StereoCamera& camera, double max_depth = 1.0);
 
 /// "sgbm", "hh", "3way", "hh4"; fvp::Error for another name.
 SgbmOptions::Mode sgbmModeFromName(const std::string& name);
