@@ -21,10 +21,9 @@ void checkImages(const cv::Mat& disparity, const cv::Mat& labels) {
 
 }  // namespace
 
-std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, const cv::Mat& labels,
-                                                  const StereoCamera& camera,
-                                                  const Pose& camera_to_world,
-                                                  const std::optional<AttentionRegion>& attention) {
+std::vector<MaskCentroid> maskCentroids(const cv::Mat& disparity, const cv::Mat& labels,
+                                        const StereoCamera& camera, const Pose& camera_to_world,
+                                        const std::optional<AttentionRegion>& attention) {
   checkImages(disparity, labels);
   struct Sum {
     Eigen::Vector3d total = Eigen::Vector3d::Zero();
@@ -45,7 +44,7 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
       ++sum.count;
     }
   }
-  std::vector<DetectionCentroid> centroids;
+  std::vector<MaskCentroid> centroids;
   centroids.reserve(sums.size());
   for (const auto& [label, sum] : sums)
     centroids.push_back({label, sum.total / sum.count, sum.count});

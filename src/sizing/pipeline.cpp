@@ -100,9 +100,8 @@ std::vector<CentroidRow> computeCentroids(const CaptureFolder& capture, bool use
   std::vector<CentroidRow> rows;
   for (FrameId frame : capture.frames(Stream::Mask)) {
     if (!capture.has(Stream::Disparity, frame) || !capture.has(Stream::Pose, frame)) continue;
-    for (const DetectionCentroid& c :
-         detectionCentroids(capture.disparity(frame), capture.mask(frame), capture.camera(),
-                            capture.pose(frame), attention))
+    for (const MaskCentroid& c : maskCentroids(capture.disparity(frame), capture.mask(frame),
+                                               capture.camera(), capture.pose(frame), attention))
       rows.push_back({frame, c.detection, c.position, c.points});
   }
   return rows;

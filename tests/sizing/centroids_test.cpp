@@ -22,7 +22,7 @@ TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
   Pose pose = Pose::Identity();
   pose.translate(Eigen::Vector3d(1, 2, 3));
   pose.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
-  const auto centroids = detectionCentroids(disparity, labels, camera, pose);
+  const auto centroids = maskCentroids(disparity, labels, camera, pose);
   ASSERT_EQ(centroids.size(), 1u);
   EXPECT_EQ(centroids[0].detection, 1);
   EXPECT_EQ(centroids[0].points, 54);
@@ -40,22 +40,22 @@ TEST(Centroids, AttentionRegionKeepsOnlyInsidePoints) {
   AttentionRegion region;
   region.center = {0.02, 0, 0.5};
   region.radius = 0.0101;
-  const auto centroids = detectionCentroids(disparity, labels, camera, Pose::Identity(), region);
+  const auto centroids = maskCentroids(disparity, labels, camera, Pose::Identity(), region);
   ASSERT_EQ(centroids.size(), 1u);
   // x = (col - 50) * 0.5 / 500 in [0.0099, 0.0301]: columns 60..80 (21 pixels).
   EXPECT_EQ(centroids[0].points, 21);
   EXPECT_NEAR(centroids[0].position.x(), 0.02, 1e-12);
   region.center = {1, 1, 1};
-  EXPECT_TRUE(detectionCentroids(disparity, labels, camera, Pose::Identity(), region).empty());
+  EXPECT_TRUE(maskCentroids(disparity, labels, camera, Pose::Identity(), region).empty());
 }
 
 TEST(Centroids, RejectsMismatchedImages) {
   const StereoCamera camera = StereoCamera::fieldDefault();
-  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_16UC1),
-                                  camera, Pose::Identity()),
+  EXPECT_THROW(maskCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_16UC1), camera,
+                             Pose::Identity()),
                Error);
-  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_64FC1), cv::Mat::zeros(4, 4, CV_16UC1),
-                                  camera, Pose::Identity()),
+  EXPECT_THROW(maskCentroids(cv::Mat::zeros(4, 4, CV_64FC1), cv::Mat::zeros(4, 4, CV_16UC1), camera,
+                             Pose::Identity()),
                Error);
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // Centroids of detections (DESIGN.md section 3 "Centroids"): the mean of a
 // mask's valid 3D points in the world frame, keeping only points inside the
-// Attention Region when one is given.
+// Attention Region when one is given (the authors' code; no other filter).
+// fvp/perception/centroids.hpp has a variant that also drops depth-edge and
+// off-median points; sizing keeps this one so that fvp::sizing needs no
+// perception.
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
@@ -13,7 +16,7 @@
 
 namespace fvp {
 
-struct DetectionCentroid {
+struct MaskCentroid {
   int detection = 0;                                   // mask label
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame, metres
   int points = 0;                                      // 3D points averaged
@@ -25,7 +28,7 @@ struct DetectionCentroid {
 /// left-camera point at depth fx*b/d, moved to the world by `camera_to_world`.
 /// With `attention`, points outside the region are left out. Throws fvp::Error
 /// when the image types or sizes disagree.
-std::vector<DetectionCentroid> detectionCentroids(
+std::vector<MaskCentroid> maskCentroids(
     const cv::Mat& disparity, const cv::Mat& labels, const StereoCamera& camera,
     const Pose& camera_to_world, const std::optional<AttentionRegion>& attention = std::nullopt);
 
