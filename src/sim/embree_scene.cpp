@@ -168,18 +168,50 @@ void EmbreeScene::addCurves(RTCScene scene, std::vector<GeometryInfo>& infos, in
   for (std::size_t i = 0; i < scene_.segments.size(); ++i)
     if (scene_.segments[i].group == group) info.objects.push_back(static_cast<int>(i));
   if (info.objects.empty()) return;
+  // Each segment a triangulated cone frustum with a cap at its far end
+  // (Embree's round curves cost twice the render time of the whole rest).
+  // Both ends reach half a radius past the segment so that consecutive
+  // segments of a bent branch overlap instead of leaving a wedge gap; the
+  // renderer shades with the true (smooth) cone normal.
   const std::size_t n = info.objects.size();
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+  const unsigned per_segment = 2 * kSegmentSides + 1;
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * n));
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), per_segment * n));
   auto* indices = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), n));
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                              kTrianglesPerSegment * n));
   for (std::size_t k = 0; k < n; ++k) {
     const Segment& s = scene_.segments[info.objects[k]];
-    float* v = vertices + 8 * k;
-    v[0] = float(s.a.x()), v[1] = float(s.a.y()), v[2] = float(s.a.z()), v[3] = float(s.radius_a);
-    v[4] = float(s.b.x()), v[5] = float(s.b.y()), v[6] = float(s.b.z()), v[7] = float(s.radius_b);
-    indices[k] = static_cast<unsigned>(2 * k);
+    const Eigen::Vector3d axis = (s.b - s.a).normalized();
+    const Eigen::Vector3d u = axis.unitOrthogonal(), w = axis.cross(u);
+    const Eigen::Vector3d a = s.a - 0.5 * s.radius_a * axis, b = s.b + 0.5 * s.radius_b * axis;
+    float* v = vertices + 3 * per_segment * k;
+    auto put = [&](int index, const Eigen::Vector3d& p) {
+      v[3 * index] = float(p.x()), v[3 * index + 1] = float(p.y()), v[3 * index + 2] = float(p.z());
+    };
+    for (int j = 0; j < kSegmentSides; ++j) {
+      const double theta = 2 * M_PI * j / kSegmentSides;
+      const Eigen::Vector3d radial = std::cos(theta) * u + std::sin(theta) * w;
+      put(j, a + s.radius_a * radial);
+      put(kSegmentSides + j, b + s.radius_b * radial);
+    }
+    put(2 * kSegmentSides, b);
+    unsigned* t = indices + 3 * kTrianglesPerSegment * k;
+    const auto base = static_cast<unsigned>(per_segment * k);
+    for (unsigned j = 0; j < unsigned(kSegmentSides); ++j) {
+      const unsigned j1 = (j + 1) % kSegmentSides;
+      const unsigned a0 = base + j, a1 = base + j1, b0 = base + kSegmentSides + j,
+                     b1 = base + kSegmentSides + j1;
+      t[0] = a0, t[1] = a1, t[2] = b1, t[3] = a0, t[4] = b1, t[5] = b0;
+      t += 6;
+    }
+    for (unsigned j = 0; j < unsigned(kSegmentSides); ++j) {  // cap fan, listed last
+      t[0] = base + kSegmentSides + j;
+      t[1] = base + kSegmentSides + (j + 1) % kSegmentSides;
+      t[2] = base + 2 * kSegmentSides;
+      t += 3;
+    }
     info.pedicel.push_back(s.pedicel);
   }
   attach(scene, g, infos, std::move(info));

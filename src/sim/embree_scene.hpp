@@ -14,6 +14,11 @@ namespace fvp::sim {
 
 enum class PartKind { Bark, Leaf, Fruitlet, Tag };  // Bark: curves, pedicels included
 
+/// Sides of the triangulated cone of a segment, and its triangles: the sides
+/// (2 per side) then the cap fan at its far end (1 per side).
+constexpr int kSegmentSides = 10;
+constexpr unsigned kTrianglesPerSegment = 3 * kSegmentSides;
+
 /// Triangles per leaf blade in the mesh.
 constexpr int kLeafSegments = 8;
 constexpr unsigned kTrianglesPerLeaf = kLeafSegments * 4;
@@ -30,7 +35,9 @@ struct EllipsoidShape {
 /// What one Embree geometry of a sub-scene holds.
 struct GeometryInfo {
   PartKind kind = PartKind::Bark;
-  std::vector<int> objects;  // primID -> index into Scene::segments / leaves / fruitlets
+  // Index into Scene::segments / leaves / fruitlets of primID / triangles per
+  // object (kTrianglesPerSegment, kTrianglesPerLeaf, 1).
+  std::vector<int> objects;
   // Fruitlet geometries only; shared so that the user-geometry pointer stays valid.
   std::shared_ptr<const std::vector<EllipsoidShape>> ellipsoids;
   std::vector<bool> pedicel;  // curve geometries: primID is a pedicel

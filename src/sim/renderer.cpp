@@ -131,21 +131,33 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
   const Vector3d to_light = light - p;
   const double distance = to_light.norm();
   const double cosine = std::abs(n.dot(to_light) / distance);
-  const double lambert = 0.1 + 0.9 * cosine;
+  double lambert = 0.1 + 0.9 * cosine;
   const float gain = float(falloff(distance));  // 1 within the exposure distance
 
   unsigned object = hit.primitive;
   unsigned sub = 0;
   Vector3f albedo = Vector3f::Zero();
   switch (info.kind) {
-    case PartKind::Bark:
-      if (info.pedicel[hit.primitive])
+    case PartKind::Bark: {
+      object = hit.primitive / kTrianglesPerSegment;
+      // The smooth cone normal (the mesh is faceted); axis direction on the cap.
+      const Segment& seg = scene.segments[info.objects[object]];
+      const Vector3d axis = seg.b - seg.a;
+      const Vector3d from_a = rest - seg.a;
+      const Vector3d radial = from_a - from_a.dot(axis) / axis.squaredNorm() * axis;
+      const bool cap = hit.primitive % kTrianglesPerSegment >= 2 * unsigned(kSegmentSides);
+      const Vector3d smooth =
+          cap || radial.squaredNorm() < 1e-16 ? axis.normalized() : radial.normalized();
+      const double c = std::abs(smooth.dot(to_light) / distance);
+      lambert = 0.1 + 0.9 * c;
+      if (info.pedicel[object])
         albedo = Vector3f(0.24f, 0.40f, 0.12f) *
                  (0.8f + 0.4f * solidTexture(r.x(), r.y(), r.z(), 0.001f)) * float(lambert);
       else
         albedo = Vector3f(0.32f, 0.23f, 0.16f) *
                  (0.55f + 0.9f * solidTexture(r.x(), r.y(), r.z(), 0.002f)) * float(lambert);
       break;
+    }
     case PartKind::Leaf: {
       object = hit.primitive / kTrianglesPerLeaf;
       const Leaf& leaf = scene.leaves[info.objects[object]];

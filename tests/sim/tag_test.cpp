@@ -4,6 +4,7 @@
 #include <apriltag/tag36h11.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fvp/sim/renderer.hpp>
 #include <optional>
@@ -69,7 +70,8 @@ void expectTagFound(const Pose& tag_pose, int id, const Pose& camera_pose, doubl
   leaf.length = 0.08;
   leaf.width = 0.04;
   scene.leaves.push_back(leaf);
-  const StereoCamera camera = StereoCamera::fieldDefault();
+  // The field camera's focal length on a smaller image (the tag spans ~200 px).
+  const StereoCamera camera = test::croppedCamera(640, 480);
   RenderOptions options;  // noise and antialiasing on, as in a capture
   options.truth = false;
   Rng rng(12);
@@ -78,7 +80,10 @@ void expectTagFound(const Pose& tag_pose, int id, const Pose& camera_pose, doubl
   ASSERT_TRUE(found.has_value()) << "tag " << id << " not detected";
   EXPECT_EQ(found->id, id);
   const Pose truth_in_camera = camera_pose.inverse() * tag_pose;
-  EXPECT_LT((found->tag_to_camera.translation() - truth_in_camera.translation()).norm(), tolerance);
+  const double error = (found->tag_to_camera.translation() - truth_in_camera.translation()).norm();
+  std::printf("tag %d: translation error %.3f mm at %.3f m\n", id, error * 1000,
+              truth_in_camera.translation().norm());
+  EXPECT_LT(error, tolerance);
   // apriltag's tag frame has y down and z into the tag: ours turned by pi about x.
   const Pose ours = found->tag_to_camera * Pose(Eigen::AngleAxisd(M_PI, Vector3d::UnitX()));
   EXPECT_LT(rotationDistance(ours, truth_in_camera), 0.05);
