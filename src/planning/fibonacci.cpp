@@ -1,6 +1,8 @@
 #include <fvp/core/error.hpp>
 #include <fvp/planning/fibonacci.hpp>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace fvp {

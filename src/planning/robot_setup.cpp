@@ -1,6 +1,8 @@
 #include <fvp/core/error.hpp>
 #include <fvp/planning/robot_setup.hpp>
 
+#include <Eigen/Geometry>
+
 namespace fvp {
 
 Pose robotBasePose(const RobotModel& model, const Eigen::Vector3d& target,

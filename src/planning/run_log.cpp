@@ -9,7 +9,7 @@ const std::vector<std::string>& runCsvHeader() {
       "trajectory_s", "capture_s", "charged_s", "budget_used_s", "x",   "y",
       "z",         "qw",      "qx",         "qy",         "qz",       "ig",
       "utility",   "candidates", "sampled", "targets",    "rounds",   "attempts",
-      "fallback",  "unknown_m3"};
+      "fallback",  "unknown_m3", "render_wall_s", "perception_wall_s", "write_wall_s"};
   return header;
 }
 
@@ -25,7 +25,8 @@ void writeRunCsv(const std::filesystem::path& file, const std::vector<StepRecord
                   n(s.chargedSeconds()), n(s.budget_used_s), n(t.x()), n(t.y()), n(t.z()),
                   n(q.w()), n(q.x()), n(q.y()), n(q.z()), n(s.ig), n(s.utility),
                   z(s.candidates), z(s.sampled), z(s.targets), std::to_string(s.rounds),
-                  std::to_string(s.attempts), s.fallback ? "1" : "0", n(s.unknown_m3)});
+                  std::to_string(s.attempts), s.fallback ? "1" : "0", n(s.unknown_m3),
+                  n(s.render_wall_s), n(s.perception_wall_s), n(s.write_wall_s)});
   }
   table.write(file);
 }
@@ -57,6 +58,9 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     s.attempts = table.integer(r, "attempts");
     s.fallback = table.integer(r, "fallback") != 0;
     s.unknown_m3 = table.number(r, "unknown_m3");
+    s.render_wall_s = table.number(r, "render_wall_s");
+    s.perception_wall_s = table.number(r, "perception_wall_s");
+    s.write_wall_s = table.number(r, "write_wall_s");
     steps.push_back(s);
   }
   return steps;

@@ -149,20 +149,26 @@ void Session::integrate(const SimFrame& frame, StepRecord& record) {
   CloudOptions cloud_options;
   cloud_options.stride = std::max(1, cfg_.cloud_stride);
   cloud_options.max_range = cfg_.planner.map.max_range > 0 ? cfg_.planner.map.max_range : 1e9;
+  const Stopwatch cloud_time;
   const FrameCloud cloud =
       cloudFromFrame(frame.disparity, frame.mask, frame.pose, cfg_.camera, cloud_options);
+  const double cloud_wall_s = cloud_time.seconds();
   const Stopwatch update;
   map_->insert(LabeledCloud{cloud.points, cloud.roi, cloud.origin});
   refreshEnvironment();
   last_map_update_s_ = budget_.cost(Phase::MapUpdate, update.seconds());
   record.map_update_s = budget_.charge(Phase::MapUpdate, update.seconds());
 
+  record.render_wall_s = frame.render_wall_s;
+  record.perception_wall_s = frame.perception_wall_s + cloud_wall_s;
+  const Stopwatch writing;
   record.frame = frame_;
   capture_.writePose(frame_, frame.pose);
   capture_.writeLeftImage(frame_, frame.left);
   if (cfg_.write_right_images) capture_.writeRightImage(frame_, frame.right);
   capture_.writeDisparity(frame_, frame.disparity);
   capture_.writeMask(frame_, frame.mask);
+  record.write_wall_s = writing.seconds();
   ++frame_;
   ++result_.views;
   record.pose = frame.pose;
@@ -185,6 +191,13 @@ void Session::initialView() {
     throw Error("session: initial view: " + e.problem());
   }
   capture_.writeAttention(result_.attention);
+  if (cfg_.disparity_margin >= 0) {
+    // Disparities of points beyond the integration range are of no use.
+    const double range = cfg_.planner.map.max_range > 0 ? cfg_.planner.map.max_range : 1e9;
+    const double fb = cfg_.camera.fx() * cfg_.camera.baseline();
+    camera_->focusOn(result_.attention, cfg_.disparity_margin,
+                     16 * static_cast<int>(std::floor(fb / range / 16.0)));
+  }
   map_.emplace(result_.attention, cfg_.planner.map);
   result_.initial_unknown_m3 = map_->unknownVolumeInAttention();
   Eigen::Vector3d side = frame.pose.translation() - result_.attention.center;
@@ -258,6 +271,7 @@ bool Session::step() {
   const double move_cost = plan.duration() + cfg_.capture_latency_s + last_map_update_s_;
   if (budget_.used() + move_cost > budget_.total()) {
     result_.stop_reason = "budget";
+    record.pose = chosen->pose;  // chosen, not visited
     record.ig = chosen->ig;
     record.utility = chosen->utility;
     finish(record);
@@ -281,6 +295,9 @@ void writeSessionYaml(const SessionConfig& cfg, const RunResult& r, const Pose& 
   node["compute_time"] = computeTimeName(cfg.compute_time);
   node["capture_latency_s"] = cfg.capture_latency_s;
   node["cloud_stride"] = cfg.cloud_stride;
+  node["disparity_margin"] = cfg.disparity_margin;
+  node["image_width"] = cfg.camera.width();
+  node["image_height"] = cfg.camera.height();
   node["robot_base"] = poseToYaml(base);
   node["views"] = r.views;
   node["candidates"] = r.candidates;

@@ -30,7 +30,7 @@ struct FixedCosts {
   double sampling = 0.05;   // one sampling round (frontiers + candidates + workspace filter)
   double gain = 0.5;        // scoring one round of candidates
   double motion = 0.3;      // one IK + motion-planning attempt
-  double map_update = 0.5;  // integrating one scan
+  double map_update = 0.2;  // integrating one scan
 };
 
 class Budget {

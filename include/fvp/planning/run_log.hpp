@@ -31,6 +31,9 @@ struct StepRecord {
   int attempts = 0;            // IK + motion-planning attempts
   bool fallback = false;       // last round sampled around the Attention Region
   double unknown_m3 = std::numeric_limits<double>::quiet_NaN();  // after integration
+  // Wall time of the simulated camera, not charged: rendering, then SGBM +
+  // segmentation + point cloud, then writing the frame's files.
+  double render_wall_s = 0, perception_wall_s = 0, write_wall_s = 0;
 
   double chargedSeconds() const {
     return sampling_s + gain_s + motion_s + map_update_s + trajectory_s + capture_s;

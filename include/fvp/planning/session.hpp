@@ -44,7 +44,7 @@ struct SessionConfig {
   double budget_s = 120.0;
   ComputeTime compute_time = ComputeTime::Measured;
   FixedCosts fixed_costs;
-  double capture_latency_s = 0.5;  // charged per capture
+  double capture_latency_s = 1.0;  // charged per capture: settle, flash, transfer
   std::uint64_t seed = 0;          // planner, motion planner, wind and noise
 
   StereoCamera camera = StereoCamera::fieldDefault();
@@ -54,6 +54,14 @@ struct SessionConfig {
   /// is 3 mm at best, so a full-resolution cloud mostly re-hits voxels).
   int cloud_stride = 6;
   bool write_right_images = false;
+  /// After the initial view, stereo is matched only inside the image box of
+  /// the Attention Region grown by this margin (metres), and only for depths
+  /// within the map's integration range (min disparity fx*b/max_range,
+  /// rounded down to 16); < 0: whole frames, full range. Leaves in front of
+  /// the region still occlude it in the map; what lies elsewhere in the image
+  /// enters neither the attention IG nor sizing. SGBM on whole 1440x1080
+  /// frames is the slowest part of a session's wall time.
+  double disparity_margin = 0.01;
 
   std::filesystem::path urdf;  // empty: data/robots/ur5_slider.urdf
   RobotPlacement placement;
