@@ -79,10 +79,14 @@ cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOp
   }
   cv::Mat disparity;
   fixed_point.convertTo(disparity, CV_32F, 1.0 / 16.0);
-  // Invalid and non-positive disparities become 0.
-  const double floor = std::max(options.min_disparity, 0);
-  disparity.setTo(0.0f, disparity < floor);
-  disparity.setTo(0.0f, disparity <= 0.0f);
+  // Invalid and non-positive disparities become 0, and so do those within a
+  // pixel of either end of the search range: a cost minimum at the end of the
+  // range is usually a surface beyond it (e.g. closer than the nearest depth
+  // searched), not one at its edge.
+  const double lowest = std::max(options.min_disparity, 0) + 1.0;
+  const double highest = options.min_disparity + options.num_disparities - 2.0;
+  disparity.setTo(0.0f, disparity < lowest);
+  disparity.setTo(0.0f, disparity > highest);
   if (options.min_brightness > 0) {
     cv::Mat grey;
     if (left.channels() == 3)

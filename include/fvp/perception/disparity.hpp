@@ -51,7 +51,8 @@ SgbmOptions sgbmOptionsFor(const StereoCamera& camera, double max_depth = 1.0);
 /// "sgbm", "hh", "3way", "hh4"; fvp::Error for another name.
 SgbmOptions::Mode sgbmModeFromName(const std::string& name);
 
-/// Disparity in pixels of the left image (CV_32FC1), 0 where invalid. Both
+/// Disparity in pixels of the left image (CV_32FC1), 0 where invalid (no
+/// match, within a pixel of either end of the search range, or dark). Both
 /// images 8-bit, grey or BGR, of one size.
 cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right,
                          const SgbmOptions& options = {});
