@@ -52,6 +52,7 @@ double falloff(double distance) {
 // row, so the noise is deterministic whatever the thread count).
 struct PixelNoise {
   std::uint64_t state;
+  void skip(std::uint64_t draws) { state += draws * 0x9e3779b97f4a7c15ULL; }
   std::uint64_t next() {
     std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -104,8 +105,8 @@ struct Renderer::Impl {
   Vector3f supersample(const Vector3d& origin, const Eigen::Matrix3d& R, const Direction& direction,
                        const Vector3d& light) const;
   /// The primary rays of a 4x4 pixel tile as one coherent Embree packet.
-  void traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light, int u0,
-                 int v0, Sample* samples) const;
+  void traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light,
+                 const cv::Rect& window, int u0, int v0, Sample* samples) const;
   void renderImage(const StereoCamera& camera, const Pose& pose, const Vector3d& light,
                    const RenderOptions& options, int threads, std::uint64_t noise_seed, int side,
                    cv::Mat& image, StereoFrame* truth) const;
@@ -235,8 +236,8 @@ Vector3f Renderer::Impl::supersample(const Vector3d& origin, const Eigen::Matrix
 }
 
 void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose, const Vector3d& light,
-                               int u0, int v0, Sample* samples) const {
-  const int W = camera.width(), H = camera.height();
+                               const cv::Rect& window, int u0, int v0, Sample* samples) const {
+  const int W = camera.width();
   const Eigen::Matrix3d R = pose.linear();
   const Vector3d origin = pose.translation();
   RTCRayHit16 rh;
@@ -245,7 +246,7 @@ void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose, con
   Vector3d dirs[16];
   for (int k = 0; k < 16; ++k) {
     const int u = u0 + (k & 3), v = v0 + (k >> 2);
-    valid[k] = u < W && v < H ? -1 : 0;
+    valid[k] = window.contains(cv::Point(u, v)) ? -1 : 0;
     const Vector3d d((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
     norms[k] = d.norm();
     dirs[k] = R * (d / norms[k]);
@@ -291,22 +292,26 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
   auto direction = [&](double u, double v) {
     return Vector3d((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
   };
+  const cv::Rect r =
+      options.window.empty() ? cv::Rect(0, 0, W, H) : options.window & cv::Rect(0, 0, W, H);
   std::vector<Sample>& samples = buffer;
   samples.resize(std::size_t(W) * H);
-  const int tile_rows = (H + 3) / 4;
+  const int tile_rows = (r.height + 3) / 4;
   parallelRows(tile_rows, threads, [&](int row) {
-    for (int u0 = 0; u0 < W; u0 += 4) traceTile(camera, pose, light, u0, 4 * row, samples.data());
+    for (int u0 = r.x; u0 < r.x + r.width; u0 += 4)
+      traceTile(camera, pose, light, r, u0, r.y + 4 * row, samples.data());
   });
   if (truth) {
-    truth->depth = cv::Mat(H, W, CV_32FC1);
-    truth->disparity = cv::Mat(H, W, CV_32FC1);
-    truth->instances = cv::Mat(H, W, CV_16UC1);
+    truth->depth = cv::Mat::zeros(H, W, CV_32FC1);
+    truth->disparity = cv::Mat::zeros(H, W, CV_32FC1);
+    truth->instances = cv::Mat::zeros(H, W, CV_16UC1);
     const double fb = camera.fx() * camera.baseline();
-    parallelRows(H, threads, [&](int v) {
+    parallelRows(r.height, threads, [&](int row) {
+      const int v = r.y + row;
       auto* depth = truth->depth.ptr<float>(v);
       auto* disparity = truth->disparity.ptr<float>(v);
       auto* instances = truth->instances.ptr<std::uint16_t>(v);
-      for (int u = 0; u < W; ++u) {
+      for (int u = r.x; u < r.x + r.width; ++u) {
         const Sample& s = samples[std::size_t(v) * W + u];
         depth[u] = s.depth;
         disparity[u] = s.depth > 0 ? float(fb / s.depth) : 0.0f;
@@ -314,18 +319,23 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
       }
     });
   }
-  image = cv::Mat(H, W, CV_8UC3);
+  image = cv::Mat::zeros(H, W, CV_8UC3);
   const Rng noise_base(noise_seed);
-  parallelRows(H, threads, [&](int v) {
+  const int right = r.x + r.width, bottom = r.y + r.height;
+  parallelRows(r.height, threads, [&](int row) {
+    const int v = r.y + row;
+    // Noise is a function of the pixel (the generator jumps to column r.x),
+    // so a window renders exactly the pixels of the full image.
     PixelNoise noise{noise_base.fork(std::uint64_t(side) * H + v).next()};
+    noise.skip(3 * std::uint64_t(r.x));
     auto* out = image.ptr<cv::Vec3b>(v);
-    for (int u = 0; u < W; ++u) {
+    for (int u = r.x; u < right; ++u) {
       const Sample& s = samples[std::size_t(v) * W + u];
       Vector3f rgb = s.rgb;
-      const bool edge = (u > 0 && samples[std::size_t(v) * W + u - 1].key != s.key) ||
-                        (u + 1 < W && samples[std::size_t(v) * W + u + 1].key != s.key) ||
-                        (v > 0 && samples[std::size_t(v - 1) * W + u].key != s.key) ||
-                        (v + 1 < H && samples[std::size_t(v + 1) * W + u].key != s.key);
+      const bool edge = (u > r.x && samples[std::size_t(v) * W + u - 1].key != s.key) ||
+                        (u + 1 < right && samples[std::size_t(v) * W + u + 1].key != s.key) ||
+                        (v > r.y && samples[std::size_t(v - 1) * W + u].key != s.key) ||
+                        (v + 1 < bottom && samples[std::size_t(v + 1) * W + u].key != s.key);
       if (edge && options.antialias) {
         rgb = supersample(
             origin, R,

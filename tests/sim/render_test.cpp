@@ -302,3 +302,28 @@ TEST(SimRender, WindMovesAClusterRigidly) {
 
 }  // namespace
 }  // namespace fvp::sim
+
+namespace fvp::sim {
+namespace {
+
+TEST(SimRender, AWindowRendersThePixelsOfTheFullImage) {
+  const Scene scene = generateScene(Topology::Spindle, Foliage::Medium, 5);
+  const StereoCamera camera = test::scaledCamera(0.25);
+  const Pose pose = frontalView(scene, 0.35);
+  Renderer renderer(scene);
+  RenderOptions options;
+  Rng a(8), b(8);
+  const StereoFrame full = renderer.render(camera, pose, options, a);
+  options.window = cv::Rect(101, 57, 130, 90);
+  const StereoFrame part = renderer.render(camera, pose, options, b);
+  const cv::Rect inner(102, 58, 128, 88);  // antialiasing may differ on the border
+  EXPECT_EQ(cv::norm(full.left(inner), part.left(inner), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(full.right(inner), part.right(inner), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(full.depth(options.window), part.depth(options.window), cv::NORM_INF), 0);
+  EXPECT_EQ(part.left.at<cv::Vec3b>(10, 10), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(part.depth.at<float>(200, 300), 0.0f);
+  EXPECT_GT(cv::countNonZero(part.depth(options.window)), 0);
+}
+
+}  // namespace
+}  // namespace fvp::sim

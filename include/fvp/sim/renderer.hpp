@@ -22,6 +22,11 @@ struct RenderOptions {
   bool antialias = true;     // 2x2 supersampling of pixels on object edges
   bool truth = true;         // fill depth/disparity/instances of StereoFrame
   int threads = 0;           // 0 = std::thread::hardware_concurrency()
+  // Only these pixels are rendered (in both images; the rest black, truth 0);
+  // empty = the whole image. Inside the window the pixels equal those of the
+  // full image (except antialiasing on its border). For the closed loop: SGBM
+  // on a crop needs only the crop plus its disparity range to the left.
+  cv::Rect window;
   WindModel wind_model;
 };
 
