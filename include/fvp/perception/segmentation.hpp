@@ -14,9 +14,9 @@ struct SegmentationOptions {
   double hsv_threshold = 0.15;  // max hsvDistance to the nearest palette colour
   /// hsvDistance's weight of value (brightness). Shading (the flash falls off
   /// towards a fruitlet's rim and onto shadowed fruitlets) changes value far
-  /// more than hue or saturation: on simulator captures a weight of 1 keeps
-  /// 89 % of true fruitlet pixels, 0.25 keeps 98 % with about 100 false
-  /// pixels per image (bark, the nearest confusable, stays out).
+  /// more than hue or saturation: on four simulator frames (two scenes) a
+  /// weight of 1 keeps 71 % of the true fruitlet pixels, 0.5 93 %, 0.25 98 %
+  /// with about 100 false pixels per 1440x1080 image (bark stays out).
   double value_weight = 0.25;
   double dbscan_eps = 0.01;  // metres
   int dbscan_min_samples = 20;
