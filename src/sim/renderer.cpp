@@ -70,6 +70,14 @@ float fastNormal(PixelNoise& rng) {
   return (sum / 65535.0f - 2.0f) * 1.7320508f;
 }
 
+// (Re)allocates `m` unless it already has this shape and nobody else shares
+// its pixels: fresh multi-megabyte buffers cost page faults on every frame.
+void prepare(cv::Mat& m, int rows, int cols, int type, bool clear) {
+  if (m.u && m.u->refcount > 1) m.release();
+  m.create(rows, cols, type);
+  if (clear) m.setTo(0);
+}
+
 template <typename F>
 void parallelRows(int rows, int threads, const F& body) {
   std::atomic<int> next{0};
@@ -294,6 +302,7 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
   };
   const cv::Rect r =
       options.window.empty() ? cv::Rect(0, 0, W, H) : options.window & cv::Rect(0, 0, W, H);
+  const bool partial = r != cv::Rect(0, 0, W, H);
   std::vector<Sample>& samples = buffer;
   samples.resize(std::size_t(W) * H);
   const int tile_rows = (r.height + 3) / 4;
@@ -302,9 +311,9 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
       traceTile(camera, pose, light, r, u0, r.y + 4 * row, samples.data());
   });
   if (truth) {
-    truth->depth = cv::Mat::zeros(H, W, CV_32FC1);
-    truth->disparity = cv::Mat::zeros(H, W, CV_32FC1);
-    truth->instances = cv::Mat::zeros(H, W, CV_16UC1);
+    prepare(truth->depth, H, W, CV_32FC1, partial);
+    prepare(truth->disparity, H, W, CV_32FC1, partial);
+    prepare(truth->instances, H, W, CV_16UC1, partial);
     const double fb = camera.fx() * camera.baseline();
     parallelRows(r.height, threads, [&](int row) {
       const int v = r.y + row;
@@ -319,7 +328,7 @@ void Renderer::Impl::renderImage(const StereoCamera& camera, const Pose& pose,
       }
     });
   }
-  image = cv::Mat::zeros(H, W, CV_8UC3);
+  prepare(image, H, W, CV_8UC3, partial);
   const Rng noise_base(noise_seed);
   const int right = r.x + r.width, bottom = r.y + r.height;
   parallelRows(r.height, threads, [&](int row) {
@@ -362,15 +371,30 @@ const Scene& Renderer::scene() const { return impl_->scene; }
 
 StereoFrame Renderer::render(const StereoCamera& camera, const Pose& left_to_world,
                              const RenderOptions& options, Rng& rng) {
+  StereoFrame frame;
+  render(camera, left_to_world, options, rng, frame);
+  return frame;
+}
+
+void Renderer::render(const StereoCamera& camera, const Pose& left_to_world,
+                      const RenderOptions& options, Rng& rng, StereoFrame& frame) {
   std::vector<Vector3d> wind;
   if (options.wind)
     wind = options.wind_model.sample(rng, static_cast<int>(impl_->scene.clusters.size()));
-  return render(camera, left_to_world, options, wind, rng);
+  renderInto(camera, left_to_world, options, wind, rng, frame);
 }
 
 StereoFrame Renderer::render(const StereoCamera& camera, const Pose& left_to_world,
                              const RenderOptions& options, const std::vector<Vector3d>& wind,
                              Rng& rng) {
+  StereoFrame frame;
+  renderInto(camera, left_to_world, options, wind, rng, frame);
+  return frame;
+}
+
+void Renderer::renderInto(const StereoCamera& camera, const Pose& left_to_world,
+                          const RenderOptions& options, const std::vector<Vector3d>& wind, Rng& rng,
+                          StereoFrame& frame) {
   impl_->embree.setWind(wind);
   const std::uint64_t noise_seed = options.noise ? rng.next() : 0;
   int threads =
@@ -380,12 +404,11 @@ StereoFrame Renderer::render(const StereoCamera& camera, const Pose& left_to_wor
   const Vector3d light = left_to_world * Vector3d(0.5 * camera.baseline(), 0, 0);
   Pose right = left_to_world;
   right.translation() = left_to_world * Vector3d(camera.baseline(), 0, 0);
-  StereoFrame frame;
+  if (!options.truth) frame.depth = frame.disparity = frame.instances = cv::Mat();
   impl_->renderImage(camera, left_to_world, light, options, threads, noise_seed, 0, frame.left,
                      options.truth ? &frame : nullptr);
   impl_->renderImage(camera, right, light, options, threads, noise_seed, 1, frame.right, nullptr);
   frame.wind = impl_->embree.wind();
-  return frame;
 }
 
 StereoFrame renderStereo(const Scene& scene, const StereoCamera& camera, const Pose& left_to_world,

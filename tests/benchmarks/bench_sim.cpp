@@ -8,26 +8,38 @@ namespace {
 
 using namespace fvp::sim;
 
-void renderPair(benchmark::State& state, Foliage foliage, bool antialias) {
+// Closed-loop settings (wind, noise, antialiasing, no truth, one reused
+// StereoFrame) unless `truth`: then truth images and a fresh frame each time.
+void renderPair(benchmark::State& state, Foliage foliage, bool antialias, bool truth) {
   const Scene scene = generateScene(Topology::Spindle, foliage, 1);
   Renderer renderer(scene);
   const fvp::StereoCamera camera = fvp::StereoCamera::fieldDefault();
   RenderOptions options;
   options.antialias = antialias;
-  options.truth = true;
+  options.truth = truth;
   fvp::Rng rng(7);
   const fvp::Pose pose = frontalView(scene, 0.35);
+  StereoFrame frame;
   for (auto _ : state) {
-    StereoFrame frame = renderer.render(camera, pose, options, rng);
+    if (truth) {
+      frame = renderer.render(camera, pose, options, rng);
+    } else {
+      renderer.render(camera, pose, options, rng, frame);
+    }
     benchmark::DoNotOptimize(frame.left.data);
   }
   state.SetLabel("1440x1080 stereo pair, " + toString(foliage) + " foliage" +
-                 (antialias ? "" : ", no antialiasing"));
+                 (antialias ? "" : ", no antialiasing") + (truth ? ", with truth" : ""));
 }
 
-void BM_RenderStereoPairMedium(benchmark::State& s) { renderPair(s, Foliage::Medium, true); }
-void BM_RenderStereoPairHigh(benchmark::State& s) { renderPair(s, Foliage::High, true); }
-void BM_RenderStereoPairMediumNoAA(benchmark::State& s) { renderPair(s, Foliage::Medium, false); }
+void BM_RenderStereoPairMedium(benchmark::State& s) { renderPair(s, Foliage::Medium, true, false); }
+void BM_RenderStereoPairHigh(benchmark::State& s) { renderPair(s, Foliage::High, true, false); }
+void BM_RenderStereoPairMediumNoAA(benchmark::State& s) {
+  renderPair(s, Foliage::Medium, false, false);
+}
+void BM_RenderStereoPairMediumWithTruth(benchmark::State& s) {
+  renderPair(s, Foliage::Medium, true, true);
+}
 
 void BM_BuildRenderer(benchmark::State& state) {
   const Scene scene = generateScene(Topology::CentralLeader, Foliage::High, 1);
@@ -50,6 +62,10 @@ BENCHMARK(BM_RenderStereoPairMedium)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_RenderStereoPairHigh)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_RenderStereoPairMediumWithTruth)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -327,3 +327,29 @@ TEST(SimRender, AWindowRendersThePixelsOfTheFullImage) {
 
 }  // namespace
 }  // namespace fvp::sim
+
+namespace fvp::sim {
+namespace {
+
+TEST(SimRender, RenderingIntoAFrameReusesOnlyUnsharedBuffers) {
+  const Scene scene = generateScene(Topology::Spindle, Foliage::Low, 2);
+  const StereoCamera camera = test::scaledCamera(0.2);
+  Renderer renderer(scene);
+  RenderOptions options;
+  StereoFrame frame;
+  Rng a(3), b(3);
+  renderer.render(camera, frontalView(scene, 0.35), options, a, frame);
+  const cv::Mat kept = frame.left;  // shared: must not be overwritten
+  const cv::Mat copy = kept.clone();
+  renderer.render(camera, frontalView(scene, 0.45), options, a, frame);
+  EXPECT_EQ(cv::norm(kept, copy, cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(kept, frame.left, cv::NORM_L1), 0);
+  // Same result as rendering into a fresh frame.
+  renderer.render(camera, frontalView(scene, 0.35), options, b);
+  const StereoFrame fresh = renderer.render(camera, frontalView(scene, 0.45), options, b);
+  EXPECT_EQ(cv::norm(fresh.left, frame.left, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(fresh.depth, frame.depth, cv::NORM_INF), 0);
+}
+
+}  // namespace
+}  // namespace fvp::sim

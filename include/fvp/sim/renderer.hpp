@@ -59,9 +59,18 @@ class Renderer {
                      const RenderOptions& options, const std::vector<Eigen::Vector3d>& wind,
                      Rng& rng);
 
+  /// Same as the first, into `frame`, reusing its buffers when they have the
+  /// right size and nobody else shares them (saves page faults on every frame
+  /// in a closed loop that keeps one StereoFrame).
+  void render(const StereoCamera& camera, const Pose& left_to_world, const RenderOptions& options,
+              Rng& rng, StereoFrame& frame);
+
   const Scene& scene() const;
 
  private:
+  void renderInto(const StereoCamera& camera, const Pose& left_to_world,
+                  const RenderOptions& options, const std::vector<Eigen::Vector3d>& wind, Rng& rng,
+                  StereoFrame& frame);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
