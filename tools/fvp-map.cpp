@@ -1,5 +1,6 @@
 // fvp-map: integrate every frame of a capture folder (disparity + masks +
 // pose) into the dual map and write its map files.
+#include <filesystem>
 #include <fvp/core/error.hpp>
 #include <fvp/io/attention_io.hpp>
 #include <fvp/io/capture_folder.hpp>
@@ -7,8 +8,6 @@
 #include <fvp/map/frontiers.hpp>
 #include <fvp/map/map_files.hpp>
 #include <fvp/perception/point_cloud.hpp>
-
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <utility>

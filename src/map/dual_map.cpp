@@ -1,12 +1,11 @@
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/map/dual_map.hpp>
+#include <type_traits>
+#include <utility>
 
 #include "key_walk.hpp"
 #include "sphere_interval.hpp"
-
-#include <cmath>
-#include <type_traits>
-#include <utility>
 
 namespace fvp {
 
@@ -132,26 +131,25 @@ void DualMap::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dire
 
   const auto walk = [&](const auto& tree, bool fine, double ta, double tb) {
     const double size = tree.getResolution();
-    return detail::walkKeys(tree, ray, detail::WalkEnd::Interval, ta, tb,
-                            [&](const octomap::OcTreeKey& key, double t_enter) {
-                              RayVoxel voxel;
-                              voxel.center = Eigen::Vector3d(tree.keyToCoord(key[0]),
-                                                             tree.keyToCoord(key[1]),
-                                                             tree.keyToCoord(key[2]));
-                              voxel.size = size;
-                              voxel.t_enter = t_enter;
-                              voxel.fine = fine;
-                              voxel.in_attention = attention_.contains(voxel.center);
-                              const auto* node = tree.search(key);
-                              if (node != nullptr) {
-                                voxel.state = classifyLogOdds(node->getLogOdds());
-                                if constexpr (std::is_same_v<std::decay_t<decltype(tree)>,
-                                                             RoiOcTree>) {
-                                  voxel.roi = node->isRoi();
-                                }
-                              }
-                              return visit(voxel);
-                            });
+    return detail::walkKeys(
+        tree, ray, detail::WalkEnd::Interval, ta, tb,
+        [&](const octomap::OcTreeKey& key, double t_enter) {
+          RayVoxel voxel;
+          voxel.center = Eigen::Vector3d(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
+                                         tree.keyToCoord(key[2]));
+          voxel.size = size;
+          voxel.t_enter = t_enter;
+          voxel.fine = fine;
+          voxel.in_attention = attention_.contains(voxel.center);
+          const auto* node = tree.search(key);
+          if (node != nullptr) {
+            voxel.state = classifyLogOdds(node->getLogOdds());
+            if constexpr (std::is_same_v<std::decay_t<decltype(tree)>, RoiOcTree>) {
+              voxel.roi = node->isRoi();
+            }
+          }
+          return visit(voxel);
+        });
   };
 
   if (!coarse_) {

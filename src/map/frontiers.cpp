@@ -1,9 +1,7 @@
-#include <fvp/map/frontiers.hpp>
-
-#include <octomap/OcTreeKey.h>
 
 #include <algorithm>
 #include <array>
+#include <fvp/map/frontiers.hpp>
 #include <set>
 #include <tuple>
 
@@ -12,8 +10,8 @@ namespace {
 
 using Key = std::array<int, 3>;
 
-constexpr int kNeighbours[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
-                                   {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+constexpr int kNeighbours[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                   {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
 Eigen::Vector3d centerOf(const RoiOcTree& tree, const Key& k) {
   return {tree.keyToCoord(static_cast<octomap::key_type>(k[0])),
@@ -27,9 +25,9 @@ bool inKeyRange(const Key& k) {
 
 VoxelState stateOf(const RoiOcTree& tree, const Key& k) {
   if (!inKeyRange(k)) return VoxelState::Unknown;
-  const RoiOcTreeNode* node = tree.search(octomap::OcTreeKey(
-      static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
-      static_cast<octomap::key_type>(k[2])));
+  const RoiOcTreeNode* node = tree.search(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0]),
+                                                             static_cast<octomap::key_type>(k[1]),
+                                                             static_cast<octomap::key_type>(k[2])));
   return node == nullptr ? VoxelState::Unknown : classifyLogOdds(node->getLogOdds());
 }
 

@@ -1,15 +1,16 @@
-#include <fvp/core/error.hpp>
-#include <fvp/map/information_gain.hpp>
-
 #include <algorithm>
 #include <atomic>
+#include <fvp/core/error.hpp>
+#include <fvp/map/information_gain.hpp>
 #include <thread>
 
 namespace fvp {
 
 std::vector<Eigen::Vector3d> cameraRayGrid(const StereoCamera& camera, const GainConfig& config) {
-  if (config.rays_x < 1 || config.rays_y < 1) throw Error("information gain: ray grid must be >= 1x1");
-  if (camera.width() <= 0 || camera.height() <= 0) throw Error("information gain: camera has no image size");
+  if (config.rays_x < 1 || config.rays_y < 1)
+    throw Error("information gain: ray grid must be >= 1x1");
+  if (camera.width() <= 0 || camera.height() <= 0)
+    throw Error("information gain: camera has no image size");
   std::vector<Eigen::Vector3d> rays;
   rays.reserve(static_cast<std::size_t>(config.rays_x) * config.rays_y);
   for (int j = 0; j < config.rays_y; ++j) {

@@ -4,11 +4,12 @@
 // (std::unordered_set), which dominates scan integration at 3 mm otherwise.
 // (Private header of the map module.)
 
+// clang-format off
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <octomap/OcTreeKey.h>  // needs <cstdint> first
+#include <octomap/OcTreeKey.h>  // uses std::uint16_t without including <cstdint>
+// clang-format on
 
 namespace fvp::detail {
 

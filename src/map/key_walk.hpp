@@ -8,14 +8,16 @@
 // a plain OctoMap tree given the whole ray would be, while walking only its
 // own part of the ray. (Private header of the map module.)
 
-#include <octomap/OcTreeKey.h>
-#include <octomap/octomap_types.h>
-
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+// clang-format off
+#include <octomap/octomap_types.h>
+#include <octomap/OcTreeKey.h>  // uses std::uint16_t without including <cstdint>
+// clang-format on
 
 namespace fvp::detail {
 
@@ -82,7 +84,8 @@ bool walkKeys(const Tree& tree, const WalkRay& ray, WalkEnd mode, double ta, dou
 
   octomap::OcTreeKey key = key_origin;
   if (ta > 0) {  // fast-forward to the voxel holding the point at ta
-    for (unsigned i = 0; i < 3; ++i) key[i] = tree.coordToKey(ray.origin[i] + ta * ray.direction[i]);
+    for (unsigned i = 0; i < 3; ++i)
+      key[i] = tree.coordToKey(ray.origin[i] + ta * ray.direction[i]);
     if (scan && key == key_end) return true;
   }
   int step[3];

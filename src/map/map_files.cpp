@@ -1,13 +1,12 @@
+#include <octomap/AbstractOcTree.h>
+
+#include <cstdio>
+#include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/map/frontiers.hpp>
 #include <fvp/map/map_files.hpp>
-
-#include <octomap/AbstractOcTree.h>
-
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace fvp {

@@ -1,6 +1,5 @@
-#include <fvp/map/roi_octree.hpp>
-
 #include <algorithm>
+#include <fvp/map/roi_octree.hpp>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -80,8 +79,8 @@ RoiOcTreeNode* RoiOcTree::integrateEndpointRecurs(RoiOcTreeNode* node, bool node
         created = true;
       }
     }
-    RoiOcTreeNode* leaf = integrateEndpointRecurs(getNodeChild(node, pos), created, key,
-                                                  depth + 1, roi);
+    RoiOcTreeNode* leaf =
+        integrateEndpointRecurs(getNodeChild(node, pos), created, key, depth + 1, roi);
     if (pruneNode(node)) return node;
     node->updateOccupancyChildren();
     return leaf;

@@ -3,14 +3,13 @@
 
 #include <fvp/core/error.hpp>
 #include <fvp/map/dual_map.hpp>
+#include <limits>
+#include <utility>
+#include <vector>
 
 #include "key_set.hpp"
 #include "key_walk.hpp"
 #include "sphere_interval.hpp"
-
-#include <limits>
-#include <utility>
-#include <vector>
 
 namespace fvp {
 namespace {
@@ -57,15 +56,15 @@ class Ownership {
 
   Intervals fineIntervals(const detail::WalkRay& ray) const {
     Intervals out;
-    const auto hit = detail::lineSphereInterval(ray.originVector(), ray.directionVector(),
-                                                center_, fine_walk_radius_);
+    const auto hit = detail::lineSphereInterval(ray.originVector(), ray.directionVector(), center_,
+                                                fine_walk_radius_);
     if (hit) out.add(std::max(0.0, hit->first), hit->second);
     return out;
   }
   Intervals coarseIntervals(const detail::WalkRay& ray) const {
     Intervals out;
-    const auto hole = detail::lineSphereInterval(ray.originVector(), ray.directionVector(),
-                                                 center_, coarse_hole_radius_);
+    const auto hole = detail::lineSphereInterval(ray.originVector(), ray.directionVector(), center_,
+                                                 coarse_hole_radius_);
     if (!hole || hole->second <= 0) {
       out.add(0.0, kUnbounded);
     } else {

@@ -3,7 +3,6 @@
 // one. (Private header of the map module.)
 
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -13,9 +12,10 @@ namespace fvp::detail {
 
 /// The parameters t0 <= t1 where origin + t * direction (unit) is inside the
 /// sphere, or nothing when the line misses it.
-inline std::optional<std::pair<double, double>> lineSphereInterval(
-    const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-    const Eigen::Vector3d& center, double radius) {
+inline std::optional<std::pair<double, double>> lineSphereInterval(const Eigen::Vector3d& origin,
+                                                                   const Eigen::Vector3d& direction,
+                                                                   const Eigen::Vector3d& center,
+                                                                   double radius) {
   if (radius <= 0) return std::nullopt;
   const Eigen::Vector3d oc = origin - center;
   const double b = oc.dot(direction);

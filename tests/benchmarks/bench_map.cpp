@@ -6,15 +6,14 @@
 //
 //   build/tests/benchmarks/fvp_bench_map
 
+#include <benchmark/benchmark.h>
+
+#include <cmath>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/dual_map.hpp>
 #include <fvp/map/information_gain.hpp>
-
-#include <benchmark/benchmark.h>
-
-#include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
@@ -54,8 +53,8 @@ Scene makeScene() {
   const Eigen::Vector3d view = (kCluster - kEye).normalized();
   // Six fruitlets of 7-14 mm around the cluster centre.
   for (int i = 0; i < 6; ++i) {
-    s.fruitlets.push_back({kCluster + rng.unitVector() * rng.uniform(0.008, 0.022),
-                           0.5 * rng.uniform(0.007, 0.014)});
+    s.fruitlets.push_back(
+        {kCluster + rng.unitVector() * rng.uniform(0.008, 0.022), 0.5 * rng.uniform(0.007, 0.014)});
   }
   // Leaves behind and beside the cluster, 0.02-0.25 m further from the camera.
   for (int i = 0; i < 40; ++i) {
@@ -65,8 +64,8 @@ Scene makeScene() {
                         rng.uniform(0.02, 0.045)});
   }
   // A branch the cluster grows from and two side branches.
-  s.branches.push_back({kCluster + Eigen::Vector3d(-0.3, 0.04, 0.05), Eigen::Vector3d::UnitX(),
-                        0.8, 0.009});
+  s.branches.push_back(
+      {kCluster + Eigen::Vector3d(-0.3, 0.04, 0.05), Eigen::Vector3d::UnitX(), 0.8, 0.009});
   s.branches.push_back({kCluster + view * 0.12 + Eigen::Vector3d(0, -0.2, -0.1),
                         Eigen::Vector3d(0, 0.8, 0.6).normalized(), 0.5, 0.006});
   s.branches.push_back({kCluster + view * 0.2 + Eigen::Vector3d(0, 0.1, -0.3),

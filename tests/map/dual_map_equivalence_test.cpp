@@ -2,18 +2,17 @@
 // Attention Region it must hold exactly what a plain fine OcTree holds,
 // outside exactly what a plain coarse OcTree holds.
 
-#include "test_scenes.hpp"
-
-#include <fvp/core/error.hpp>
-#include <fvp/map/dual_map.hpp>
-
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/map/dual_map.hpp>
 #include <map>
 #include <memory>
 #include <vector>
+
+#include "test_scenes.hpp"
 
 namespace fvp {
 namespace {
@@ -21,8 +20,7 @@ namespace {
 octomap::Pointcloud toOctomap(const LabeledCloud& cloud) {
   octomap::Pointcloud out;
   for (const Eigen::Vector3d& p : cloud.points) {
-    out.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                  static_cast<float>(p.z()));
+    out.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
   }
   return out;
 }
@@ -49,8 +47,8 @@ bool cubeTouchesSphere(const Eigen::Vector3d& c, double half, const AttentionReg
 }
 bool cubeLeavesSphere(const Eigen::Vector3d& c, double half, const AttentionRegion& r) {
   for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d p = c + half * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1,
-                                                         corner & 4 ? 1 : -1);
+    const Eigen::Vector3d p =
+        c + half * Eigen::Vector3d(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
     if (!r.contains(p)) return true;
   }
   return false;
@@ -124,8 +122,8 @@ const Integrated& integrated(double max_range) {
   if (it != cache.end()) return it->second;
   Integrated& out = cache[max_range];
   out.scene = makeScene(7);
-  out.map = std::make_unique<DualMap>(out.scene.region,
-                                      MapConfig{MapMode::Dual, 0.01, 0.003, max_range});
+  out.map =
+      std::make_unique<DualMap>(out.scene.region, MapConfig{MapMode::Dual, 0.01, 0.003, max_range});
   for (const LabeledCloud& scan : out.scene.scans) out.map->insert(scan);
   out.fine = plainTree(out.scene, 0.003, max_range);
   out.coarse = plainTree(out.scene, 0.01, max_range);
@@ -134,8 +132,7 @@ const Integrated& integrated(double max_range) {
 
 class DualMapEquivalence : public ::testing::TestWithParam<double> {};
 
-TEST_P(DualMapEquivalence, FineTreeMatchesPlainFineTreeInsideTheSphere) {
-  const double max_range = GetParam();
+void checkFineTree(double max_range) {
   const Integrated& data = integrated(max_range);
   const Scene& scene = data.scene;
   const DualMap& map = *data.map;
@@ -148,7 +145,8 @@ TEST_P(DualMapEquivalence, FineTreeMatchesPlainFineTreeInsideTheSphere) {
                     const Eigen::Vector3d c = keyCenter(*plain, key);
                     const RoiOcTreeNode* dual = map.roiTree().search(key);
                     if (!cubeTouchesSphere(c, 0.0015, scene.region)) {
-                      ASSERT_EQ(dual, nullptr) << "fine node outside its region at " << c.transpose();
+                      ASSERT_EQ(dual, nullptr)
+                          << "fine node outside its region at " << c.transpose();
                       return;
                     }
                     const octomap::OcTreeNode* ref = plain->search(key);
@@ -162,8 +160,7 @@ TEST_P(DualMapEquivalence, FineTreeMatchesPlainFineTreeInsideTheSphere) {
   EXPECT_GT(known, 3000u);  // the scans really reached into the sphere
 }
 
-TEST_P(DualMapEquivalence, CoarseTreeMatchesPlainCoarseTreeOutsideTheSphere) {
-  const double max_range = GetParam();
+void checkCoarseTree(double max_range) {
   const Integrated& data = integrated(max_range);
   const Scene& scene = data.scene;
   const DualMap& map = *data.map;
@@ -190,8 +187,7 @@ TEST_P(DualMapEquivalence, CoarseTreeMatchesPlainCoarseTreeOutsideTheSphere) {
   EXPECT_GT(straddling, 10u);  // boundary voxels were exercised
 }
 
-TEST_P(DualMapEquivalence, QueriesAnswerFromFineInsideAndCoarseOutside) {
-  const double max_range = GetParam();
+void checkQueries(double max_range) {
   const Integrated& data = integrated(max_range);
   const Scene& scene = data.scene;
   const DualMap& map = *data.map;
@@ -212,6 +208,23 @@ TEST_P(DualMapEquivalence, QueriesAnswerFromFineInsideAndCoarseOutside) {
   }
   EXPECT_GT(inside, 200);
   EXPECT_GT(known, 2000);
+}
+
+// One test per max range (each test runs in its own process: the scene is
+// integrated once for all three checks).
+TEST_P(DualMapEquivalence, MatchesPlainTrees) {
+  {
+    SCOPED_TRACE("fine tree inside the sphere = plain fine OcTree");
+    checkFineTree(GetParam());
+  }
+  {
+    SCOPED_TRACE("coarse tree outside the sphere = plain coarse OcTree");
+    checkCoarseTree(GetParam());
+  }
+  {
+    SCOPED_TRACE("queries: fine inside, coarse outside");
+    checkQueries(GetParam());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(MaxRange, DualMapEquivalence, ::testing::Values(0.6, -1.0));
@@ -265,7 +278,8 @@ TEST(DualMapRoi, EndpointRoiLogOddsFollowTheScans) {
   };
   const float hit = std::log(0.7 / 0.3), miss = std::log(0.4 / 0.6);
   const auto roiLogOdds = [&] {
-    return map.roiTree().search(map.roiTree().coordToKey(voxel.x(), voxel.y(), voxel.z()))
+    return map.roiTree()
+        .search(map.roiTree().coordToKey(voxel.x(), voxel.y(), voxel.z()))
         ->getRoiLogOdds();
   };
   scan({0, 1, 0});  // any ROI point in the voxel: one ROI hit

@@ -1,13 +1,12 @@
 // ROI frontier extraction against its definition, evaluated by brute force
 // over every voxel of a hand-built fine tree.
 
-#include <fvp/core/rng.hpp>
-#include <fvp/map/frontiers.hpp>
-
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <fvp/core/rng.hpp>
+#include <fvp/map/frontiers.hpp>
 #include <map>
 #include <set>
 
@@ -47,21 +46,29 @@ HandBuilt handBuilt(MapMode mode) {
         const octomap::point3d c3 = tree.keyToCoord(key);
         const Eigen::Vector3d c(c3.x(), c3.y(), c3.z());
         double nearest = 1e9;
-        for (const auto& [center, radius] : blobs) nearest = std::min(nearest, (c - center).norm() - radius);
+        for (const auto& [center, radius] : blobs)
+          nearest = std::min(nearest, (c - center).norm() - radius);
         Cell cell;
         if (nearest <= 0) {
           cell = Cell::Roi;
         } else if (nearest <= 2.5 * res) {
           const double u = rng.uniform();
-          if (u < 0.6) cell = Cell::Free;
-          else if (u < 0.75) cell = Cell::UnknownNode;
-          else if (u < 0.8) cell = Cell::Occupied;
-          else continue;
+          if (u < 0.6)
+            cell = Cell::Free;
+          else if (u < 0.75)
+            cell = Cell::UnknownNode;
+          else if (u < 0.8)
+            cell = Cell::Occupied;
+          else
+            continue;
         } else {
           const double u = rng.uniform();
-          if (u < 0.3) cell = Cell::Free;
-          else if (u < 0.35) cell = Cell::Occupied;
-          else continue;
+          if (u < 0.3)
+            cell = Cell::Free;
+          else if (u < 0.35)
+            cell = Cell::Occupied;
+          else
+            continue;
         }
         float occupancy = std::log(0.2f / 0.8f);
         float roi = 0;

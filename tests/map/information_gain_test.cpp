@@ -2,15 +2,14 @@
 // voxel a ray crosses is found by slab-testing all voxels near the ray, not by
 // stepping, and the counts follow DESIGN.md's definition.
 
-#include <fvp/core/error.hpp>
-#include <fvp/core/pose.hpp>
-#include <fvp/core/rng.hpp>
-#include <fvp/map/information_gain.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/core/pose.hpp>
+#include <fvp/core/rng.hpp>
+#include <fvp/map/information_gain.hpp>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -46,8 +45,8 @@ float logOddsOf(VoxelState state, Rng& rng) {
 
 /// Fills `tree` around `center` at random, recording every voxel's state.
 template <class Tree>
-Truth fillAtRandom(Tree& tree, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                   double p_free, double p_occupied, double p_unknown_node, Rng& rng) {
+Truth fillAtRandom(Tree& tree, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double p_free,
+                   double p_occupied, double p_unknown_node, Rng& rng) {
   Truth truth;
   const octomap::OcTreeKey a = tree.coordToKey(lo.x(), lo.y(), lo.z());
   const octomap::OcTreeKey b = tree.coordToKey(hi.x(), hi.y(), hi.z());
@@ -87,8 +86,8 @@ HandBuiltMap handBuiltMap(MapMode mode) {
   const Eigen::Vector3d far = Eigen::Vector3d::Constant(0.4);
   const Eigen::Vector3d near = Eigen::Vector3d::Constant(region.radius + 0.01);
   if (mode == MapMode::Dual) {
-    out.coarse = fillAtRandom(*out.map.coarseTree(), region.center - far, region.center + far,
-                              0.35, 0.012, 0.08, rng);
+    out.coarse = fillAtRandom(*out.map.coarseTree(), region.center - far, region.center + far, 0.35,
+                              0.012, 0.08, rng);
     out.fine = fillAtRandom(out.map.roiTree(), region.center - near, region.center + near, 0.45,
                             0.01, 0.1, rng);
   } else {
@@ -281,17 +280,17 @@ TEST(InformationGain, EmptyMapIsAllUnknownAndNoAttentionGivesZero) {
   const StereoCamera camera = testCamera();
   const GainConfig config{4, 3, 0.3};
   // Looking at the sphere: every ray in attention is wholly unknown.
-  const ViewpointGain toward =
-      evaluateViewpoint(map, camera, lookAt(region.center + Eigen::Vector3d(0.2, 0, 0),
-                                            region.center), config);
+  const ViewpointGain toward = evaluateViewpoint(
+      map, camera, lookAt(region.center + Eigen::Vector3d(0.2, 0, 0), region.center), config);
   EXPECT_DOUBLE_EQ(toward.unknown, 1.0);
   EXPECT_EQ(toward.unknown_voxels, toward.voxels);
   EXPECT_EQ(toward.unknown_attention_voxels, toward.attention_voxels);
   EXPECT_GT(toward.attention, 0.0);
   // Looking away from it: no ray meets the sphere, so the attention IG is 0.
-  const ViewpointGain away =
-      evaluateViewpoint(map, camera, lookAt(region.center + Eigen::Vector3d(0.2, 0, 0),
-                                            region.center + Eigen::Vector3d(0.6, 0, 0)), config);
+  const ViewpointGain away = evaluateViewpoint(map, camera,
+                                               lookAt(region.center + Eigen::Vector3d(0.2, 0, 0),
+                                                      region.center + Eigen::Vector3d(0.6, 0, 0)),
+                                               config);
   EXPECT_EQ(away.attention_voxels, 0u);
   EXPECT_DOUBLE_EQ(away.attention, 0.0);
   EXPECT_DOUBLE_EQ(away.unknown, 1.0);

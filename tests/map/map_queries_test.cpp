@@ -1,18 +1,17 @@
 // Unknown volume inside the Attention Region, and map files.
 
-#include "test_scenes.hpp"
-
-#include <fvp/core/error.hpp>
-#include <fvp/map/frontiers.hpp>
-#include <fvp/map/map_files.hpp>
-
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <fvp/core/error.hpp>
+#include <fvp/map/frontiers.hpp>
+#include <fvp/map/map_files.hpp>
 #include <string>
+
+#include "test_scenes.hpp"
 
 namespace fvp {
 namespace {
@@ -46,7 +45,8 @@ TEST(UnknownVolume, EmptyMapIsTheWholeSphere) {
     const double res = mode == MapMode::SingleCoarse ? 0.01 : 0.003;
     const double volume = map.unknownVolumeInAttention();
     EXPECT_NEAR(volume, centresInside(region(), res) * res * res * res, 1e-12);
-    EXPECT_NEAR(volume, 4.0 / 3.0 * M_PI * std::pow(0.05, 3), mode == MapMode::SingleCoarse ? 0.1 * volume : 0.01 * volume);
+    EXPECT_NEAR(volume, 4.0 / 3.0 * M_PI * std::pow(0.05, 3),
+                mode == MapMode::SingleCoarse ? 0.1 * volume : 0.01 * volume);
   }
 }
 
@@ -57,8 +57,9 @@ TEST(UnknownVolume, ShrinksByTheKnownVoxels) {
   // 5 voxels inside: free, occupied, free, unknown-probability (still unknown), occupied.
   const float values[5] = {-1.0f, 2.0f, -0.5f, 0.1f, 0.9f};
   for (int i = 0; i < 5; ++i) {
-    tree.setNodeValue(tree.coordToKey(region().center.x() + 0.003 * i, region().center.y(),
-                                      region().center.z()), values[i]);
+    tree.setNodeValue(
+        tree.coordToKey(region().center.x() + 0.003 * i, region().center.y(), region().center.z()),
+        values[i]);
   }
   // One outside the sphere does not count.
   tree.setNodeValue(tree.coordToKey(region().center.x() + 0.2, 0, 0), -1.0f);

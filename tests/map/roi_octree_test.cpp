@@ -1,14 +1,13 @@
 // The ROI octree node and tree: ROI sensor model, inner nodes, pruning and the
 // .ot round trip through OctoMap's tree factory.
 
-#include <fvp/map/roi_octree.hpp>
-
 #include <gtest/gtest.h>
 #include <octomap/AbstractOcTree.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fvp/map/roi_octree.hpp>
 #include <memory>
 #include <sstream>
 
@@ -34,9 +33,9 @@ TEST(RoiOcTree, EndpointUpdatesOccupancyAndRoi) {
   EXPECT_FALSE(tree.isRoi(key));
   EXPECT_NEAR(tree.search(key)->getLogOdds(), 4 * kHit, 1e-5);
   for (int i = 0; i < 30; ++i) tree.integrateEndpoint(key, false);
-  EXPECT_NEAR(tree.search(key)->getLogOdds(), std::log(0.971 / 0.029), 1e-5);  // clamp_max
+  EXPECT_NEAR(tree.search(key)->getLogOdds(), std::log(0.971 / 0.029), 1e-5);       // clamp_max
   EXPECT_NEAR(tree.search(key)->getRoiLogOdds(), std::log(0.1192 / 0.8808), 1e-5);  // clamp_min
-  EXPECT_FALSE(tree.isRoi(tree.coordToKey(0.5, 0.5, 0.5)));  // no node
+  EXPECT_FALSE(tree.isRoi(tree.coordToKey(0.5, 0.5, 0.5)));                         // no node
 }
 
 TEST(RoiOcTree, InnerNodesHoldTheMaximumRoiOfTheirChildren) {
@@ -55,8 +54,8 @@ TEST(RoiOcTree, PrunesOnlyWhenRoiAgrees) {
   RoiOcTree tree(0.01);
   const auto setBlock = [&](float roi_of_last) {
     for (int i = 0; i < 8; ++i) {
-      const octomap::OcTreeKey key = tree.coordToKey(0.005 + 0.01 * (i & 1), 0.005 + 0.01 * ((i >> 1) & 1),
-                                                     0.005 + 0.01 * ((i >> 2) & 1));
+      const octomap::OcTreeKey key = tree.coordToKey(
+          0.005 + 0.01 * (i & 1), 0.005 + 0.01 * ((i >> 1) & 1), 0.005 + 0.01 * ((i >> 2) & 1));
       tree.setNodeValue(key, 2.0f, true)->setRoiLogOdds(i == 7 ? roi_of_last : 1.0f);
     }
     tree.updateInnerOccupancy();
@@ -82,9 +81,8 @@ TEST(RoiOcTree, RoundTripsThroughTheOctoMapFactory) {
     double x, y, z;
     float occupancy, roi;
   };
-  const Voxel voxels[] = {{0.1, 0.2, 0.3, 1.5f, 0.8f},
-                          {-0.4, 0.01, 0.7, -0.9f, -0.3f},
-                          {0.25, -0.3, 1.1, 0.2f, 1.9f}};
+  const Voxel voxels[] = {
+      {0.1, 0.2, 0.3, 1.5f, 0.8f}, {-0.4, 0.01, 0.7, -0.9f, -0.3f}, {0.25, -0.3, 1.1, 0.2f, 1.9f}};
   for (const Voxel& v : voxels) {
     tree.setNodeValue(tree.coordToKey(v.x, v.y, v.z), v.occupancy, true)->setRoiLogOdds(v.roi);
   }

@@ -1,11 +1,10 @@
 #pragma once
 // Small random scans around an Attention Region, shared by the map tests.
 
+#include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/map/labeled_cloud.hpp>
-
-#include <Eigen/Core>
 
 namespace fvp::test {
 
@@ -25,8 +24,7 @@ inline LabeledCloud randomScan(const AttentionRegion& region, const Eigen::Vecto
       p = region.center + rng.unitVector() * region.radius * rng.uniform(0.95, 1.05);
     } else if (kind < 0.85) {  // behind the sphere, as seen from the origin
       const Eigen::Vector3d axis = (region.center - origin).normalized();
-      p = region.center + axis * rng.uniform(0.0, 0.25) +
-          rng.unitVector() * rng.uniform(0.0, 0.15);
+      p = region.center + axis * rng.uniform(0.0, 0.25) + rng.unitVector() * rng.uniform(0.0, 0.15);
     } else {  // far away: beyond the max range
       p = origin + rng.unitVector() * rng.uniform(0.5, far);
     }

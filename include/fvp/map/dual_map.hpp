@@ -13,15 +13,14 @@
 // A query point inside the sphere is answered by the fine tree, one outside by
 // the coarse tree.
 
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
+#include <functional>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/map/labeled_cloud.hpp>
 #include <fvp/map/roi_octree.hpp>
 #include <fvp/map/voxel_state.hpp>
-
-#include <Eigen/Core>
-#include <octomap/OcTree.h>
-
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -57,13 +56,13 @@ struct MapConfig {
 
 /// One voxel a ray passes through (DualMap::castRay).
 struct RayVoxel {
-  Eigen::Vector3d center;      // voxel centre, world frame
-  double size = 0;             // edge length (the resolution of its tree)
-  double t_enter = 0;          // ray parameter (metres from the origin) where it enters
+  Eigen::Vector3d center;  // voxel centre, world frame
+  double size = 0;         // edge length (the resolution of its tree)
+  double t_enter = 0;      // ray parameter (metres from the origin) where it enters
   VoxelState state = VoxelState::Unknown;
-  bool in_attention = false;   // its centre lies inside the Attention Region
-  bool roi = false;            // ROI voxel (ROI octree only; false in the coarse tree)
-  bool fine = false;           // answered by the ROI octree (fine tree, or the single tree)
+  bool in_attention = false;  // its centre lies inside the Attention Region
+  bool roi = false;           // ROI voxel (ROI octree only; false in the coarse tree)
+  bool fine = false;          // answered by the ROI octree (fine tree, or the single tree)
 };
 
 class DualMap {
@@ -100,8 +99,8 @@ class DualMap {
   /// [0, max_length], through the map voxel by voxel in order (dual mode:
   /// coarse voxels outside the sphere, fine voxels inside), calling `visit`
   /// for each; stops when `visit` returns false or the ray leaves the map.
-  void castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-               double max_length, const std::function<bool(const RayVoxel&)>& visit) const;
+  void castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length,
+               const std::function<bool(const RayVoxel&)>& visit) const;
 
   /// Unknown volume (m^3) inside the Attention Region: leaf voxels of the ROI
   /// octree whose centre is inside the sphere and whose class is unknown.

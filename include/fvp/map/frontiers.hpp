@@ -4,10 +4,8 @@
 // restricted to the Attention Region (the sampling tree). Voxels are leaves of
 // the ROI octree; neighbour states are read from that tree.
 
-#include <fvp/map/dual_map.hpp>
-
 #include <Eigen/Core>
-
+#include <fvp/map/dual_map.hpp>
 #include <vector>
 
 namespace fvp {

@@ -11,31 +11,29 @@
 //                        size, so the figure is a fraction in [0, 1] like the attention IG
 //                        and takes the same utility weights. Raw counts are kept too.
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/dual_map.hpp>
-
-#include <Eigen/Core>
-
-#include <cstddef>
 #include <vector>
 
 namespace fvp {
 
 struct GainConfig {
-  int rays_x = 32;          // rays across the image width
-  int rays_y = 24;          // rays across the image height
-  double max_range = 0.6;   // ray length, metres
+  int rays_x = 32;         // rays across the image width
+  int rays_y = 24;         // rays across the image height
+  double max_range = 0.6;  // ray length, metres
 };
 
 struct ViewpointGain {
   double attention = 0;  // attention IG (FVP)
   double unknown = 0;    // unknown-voxel IG (NAG-FVP, RVP)
   std::size_t rays = 0;
-  std::size_t voxels = 0;                      // voxels traversed, all rays
-  std::size_t unknown_voxels = 0;              // of which unknown
-  std::size_t attention_voxels = 0;            // of which in attention
-  std::size_t unknown_attention_voxels = 0;    // of which unknown and in attention
+  std::size_t voxels = 0;                    // voxels traversed, all rays
+  std::size_t unknown_voxels = 0;            // of which unknown
+  std::size_t attention_voxels = 0;          // of which in attention
+  std::size_t unknown_attention_voxels = 0;  // of which unknown and in attention
 };
 
 /// Unit ray directions in the camera (optical) frame: pixel centres of a

@@ -3,7 +3,6 @@
 // label and the sensor origin the rays start from.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +10,7 @@ namespace fvp {
 
 struct LabeledCloud {
   std::vector<Eigen::Vector3d> points;  // world frame, metres
-  std::vector<std::uint8_t> roi;        // one per point: nonzero = the point is on an ROI (fruitlet)
+  std::vector<std::uint8_t> roi;  // one per point: nonzero = the point is on an ROI (fruitlet)
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // sensor (camera centre), world frame
 };
 

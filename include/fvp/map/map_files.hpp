@@ -8,9 +8,8 @@
 //   map.yaml    mode, resolutions, sensor model and Attention Region
 // Every file is written atomically.
 
-#include <fvp/map/dual_map.hpp>
-
 #include <filesystem>
+#include <fvp/map/dual_map.hpp>
 
 namespace fvp {
 

@@ -14,7 +14,7 @@ const char* voxelStateName(VoxelState state);
 /// with a small tolerance so that a single miss at p_miss = 0.4 (log-odds
 /// -0.405, which float rounding can land either side of 0.4) counts as free.
 inline VoxelState classifyLogOdds(float log_odds) {
-  constexpr double kFreeLogOdds = -0.40546510810816444;    // log(0.4 / 0.6)
+  constexpr double kFreeLogOdds = -0.40546510810816444;     // log(0.4 / 0.6)
   constexpr double kOccupiedLogOdds = 0.40546510810816444;  // log(0.6 / 0.4)
   constexpr double kTolerance = 1e-5;
   if (log_odds <= kFreeLogOdds + kTolerance) return VoxelState::Free;
