@@ -1,4 +1,5 @@
 #include <fvp/core/error.hpp>
+#include <fvp/io/csv.hpp>
 #include <fvp/map/frontiers.hpp>
 #include <fvp/planning/budget.hpp>
 #include <fvp/planning/utility_heap.hpp>
@@ -85,6 +86,42 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
 void ViewpointPlanner::roundFinished(const std::optional<Candidate>& executed) {
   if (config_.sampler != SamplerKind::EvenSphere) return;
   next_even_ = executed ? static_cast<std::size_t>(executed->index) + 1 : even_sphere_.size();
+}
+
+}  // namespace fvp
+
+namespace fvp {
+
+std::vector<Candidate> rankCandidates(std::vector<Candidate> candidates) {
+  UtilityHeap heap(std::move(candidates));
+  std::vector<Candidate> ranked;
+  ranked.reserve(heap.size());
+  while (!heap.empty()) ranked.push_back(heap.pop());
+  return ranked;
+}
+
+void writeViewpointsCsv(const std::filesystem::path& file, const std::vector<Candidate>& ranked) {
+  CsvTable table({"rank", "x", "y", "z", "qw", "qx", "qy", "qz", "target_x", "target_y",
+                  "target_z", "distance", "ig", "cost", "utility"});
+  int rank = 0;
+  for (const Candidate& c : ranked) {
+    const Eigen::Vector3d p = c.position();
+    const Eigen::Quaterniond q(c.pose.linear());
+    auto n = [](double v) { return formatNumber(v); };
+    table.addRow({std::to_string(rank++), n(p.x()), n(p.y()), n(p.z()), n(q.w()), n(q.x()),
+                  n(q.y()), n(q.z()), n(c.target.x()), n(c.target.y()), n(c.target.z()),
+                  n(c.sensor_distance), n(c.ig), n(c.cost), n(c.utility)});
+  }
+  table.write(file);
+}
+
+Eigen::Vector3d robotSideOf(const AttentionRegion& attention, const Pose& camera) {
+  Eigen::Vector3d side = attention.tag_pose ? Eigen::Vector3d(attention.tag_pose->linear().col(2))
+                                            : Eigen::Vector3d(camera.translation() - attention.center);
+  side.z() = 0;
+  if (side.norm() < 1e-6) side = camera.translation() - attention.center;
+  if (side.norm() < 1e-9) throw Error("planner: cannot tell the robot side (camera at the region centre)");
+  return side.normalized();
 }
 
 }  // namespace fvp

@@ -75,3 +75,24 @@ class ViewpointPlanner {
 };
 
 }  // namespace fvp
+
+#include <filesystem>
+
+namespace fvp {
+
+/// The candidates in the order the planner tries them (UtilityHeap order:
+/// utility descending, then sampling order).
+std::vector<Candidate> rankCandidates(std::vector<Candidate> candidates);
+
+/// viewpoints.csv, one ranked candidate a row:
+/// rank,x,y,z,qw,qx,qy,qz,target_x,target_y,target_z,distance,ig,cost,utility
+/// (camera-to-world pose of the left optical frame; ig NaN for RS/EDS).
+void writeViewpointsCsv(const std::filesystem::path& file, const std::vector<Candidate>& ranked);
+
+/// The direction from the scene toward the robot for a planning step on
+/// files: the horizontal part of the tag's face normal when the region has a
+/// tag pose (the tag faces the robot), else of the direction from the region
+/// centre to the camera.
+Eigen::Vector3d robotSideOf(const AttentionRegion& attention, const Pose& camera);
+
+}  // namespace fvp
