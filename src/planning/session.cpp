@@ -8,6 +8,7 @@
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/ground_truth_io.hpp>
+#include <fvp/io/image_io.hpp>
 #include <fvp/map/map_files.hpp>
 #include <fvp/perception/point_cloud.hpp>
 #include <fvp/perception/target_cluster.hpp>
@@ -82,21 +83,24 @@ Robot::Robot(const sim::Scene& scene, const SessionConfig& cfg) : model(loadRobo
   motion = std::make_unique<MotionPlanner>(checker);
 }
 
-/// Puts the robot at the initial view (the operator's placement: not
-/// charged), trying farther distances when the nearest is unreachable.
-void placeAtInitialView(Robot& robot, const sim::Scene& scene, double distance) {
-  const InverseKinematics ik(robot.model);
-  std::string why;
-  for (double d = distance; d <= distance + 0.15 + 1e-9; d += 0.05) {
-    const IkResult r = ik.solve(sim::frontalView(scene, d), JointVector::Zero(),
-                                &robot.motion->checker());
-    if (r.ok()) {
-      robot.q = r.joints;
-      return;
+/// The initial views tried, in order: in front of the target cluster at the
+/// configured distance, then farther, then swung sideways and up/down about
+/// the cluster (leaves may hide it from straight ahead).
+std::vector<Pose> initialViews(const sim::Scene& scene, double distance) {
+  const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
+  const Eigen::Vector3d target = cluster.center(scene.fruitlets);
+  std::vector<Pose> views;
+  for (double d : {distance, distance + 0.07, distance + 0.14}) views.push_back(sim::frontalView(scene, d));
+  const double kSwing = 0.4;  // radians
+  for (double d : {distance, distance + 0.1})
+    for (const auto& [yaw, pitch] : std::vector<std::pair<double, double>>{
+             {kSwing, 0}, {-kSwing, 0}, {0, kSwing}, {0, -kSwing}, {kSwing, kSwing},
+             {-kSwing, kSwing}, {kSwing, -kSwing}, {-kSwing, -kSwing}}) {
+      const Eigen::Vector3d dir(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch),
+                                std::sin(pitch));
+      views.push_back(lookAt(target + d * dir, target));
     }
-    why = r.reason;
-  }
-  throw Error("session: the robot cannot reach the initial view (" + why + ")");
+  return views;
 }
 
 class Session {
@@ -182,14 +186,29 @@ void Session::finish(StepRecord record) {
 }
 
 void Session::initialView() {
-  placeAtInitialView(*robot_, scene_, cfg_.initial_distance);
-  const SimFrame frame = camera_->capture(robot_->cameraPose());
-  try {
-    result_.attention =
-        extractAttentionRegion(frame.left, frame.disparity, frame.mask, frame.pose, cfg_.camera);
-  } catch (const Error& e) {
-    throw Error("session: initial view: " + e.problem());
+  // The operator's placement: reaching and trying the initial views is not
+  // charged; the first that is reachable and shows the tag and a cluster is used.
+  const InverseKinematics ik(robot_->model);
+  std::optional<SimFrame> found;
+  std::string why = "no initial view is reachable";
+  for (const Pose& view : initialViews(scene_, cfg_.initial_distance)) {
+    const IkResult r = ik.solve(view, JointVector::Zero(), &robot_->motion->checker());
+    if (!r.ok()) continue;
+    robot_->q = r.joints;
+    SimFrame frame = camera_->capture(robot_->cameraPose());
+    try {
+      result_.attention =
+          extractAttentionRegion(frame.left, frame.disparity, frame.mask, frame.pose, cfg_.camera);
+      found = std::move(frame);
+      break;
+    } catch (const Error& e) {
+      why = e.problem();
+      writeImage(cfg_.output / "initial_view_failed.png", frame.left);
+    }
   }
+  if (!found) throw Error("session: initial view: " + why);
+  std::filesystem::remove(cfg_.output / "initial_view_failed.png");
+  const SimFrame& frame = *found;
   capture_.writeAttention(result_.attention);
   if (cfg_.disparity_margin >= 0) {
     // Disparities of points beyond the integration range are of no use.
