@@ -24,7 +24,7 @@ inline LeafFrame leafFrame(const Leaf& leaf) {
 /// the maximum half width: zero at the base and the tip, widest near 40 %.
 inline double leafHalfWidth(double t) {
   const double e = 2.0 * std::sqrt(std::max(0.0, t * (1.0 - t)));
-  return e * (1.15 - 0.45 * t) / 1.0;
+  return e * (1.15 - 0.45 * t);
 }
 
 /// Point of the blade at t in [0,1] along, s in [-1,1] across.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fvp/sim/renderer.hpp>
 
 #include "sim_test_support.hpp"
@@ -24,7 +25,7 @@ RenderOptions exact() {
 // For a fruitlet displaced by `offset`: the pixel nearest its projected
 // centre must carry its id and the depth of the analytic intersection.
 void expectCentreDepth(const StereoFrame& frame, const StereoCamera& camera, const Pose& pose,
-                       const Fruitlet& f, const Vector3d& offset, int* checked) {
+                       const Fruitlet& f, const Vector3d& offset, int* checked, double* worst) {
   const Vector3d c = pose.inverse() * (f.center + offset);
   if (c.z() <= 0) return;
   const Eigen::Vector2d uv = camera.project(c);
@@ -35,7 +36,9 @@ void expectCentreDepth(const StereoFrame& frame, const StereoCamera& camera, con
   const auto t = test::rayEllipsoid(pose.translation(), pose.linear() * ray_camera,
                                     f.center + offset, f.axes(), f.radii);
   ASSERT_TRUE(t.has_value()) << "pixel labelled fruitlet " << f.id << " but the ray misses it";
-  EXPECT_NEAR(frame.depth.at<float>(v, u), *t * ray_camera.z(), 1e-4) << "fruitlet " << f.id;
+  const double error = std::abs(frame.depth.at<float>(v, u) - *t * ray_camera.z());
+  *worst = std::max(*worst, error);
+  EXPECT_LT(error, 1e-4) << "fruitlet " << f.id;
   EXPECT_NEAR(frame.disparity.at<float>(v, u),
               camera.fx() * camera.baseline() / (*t * ray_camera.z()), 1e-3);
   ++*checked;
@@ -56,9 +59,11 @@ TEST(SimRender, CentreDepthAndInstanceMatchTheAnalyticIntersection) {
   Rng rng(1);
   const StereoFrame frame = renderStereo(scene, camera, pose, exact(), rng);
   int checked = 0;
+  double worst = 0;
   for (const Fruitlet& f : scene.fruitlets)
-    expectCentreDepth(frame, camera, pose, f, Vector3d::Zero(), &checked);
+    expectCentreDepth(frame, camera, pose, f, Vector3d::Zero(), &checked, &worst);
   EXPECT_EQ(checked, 3);
+  std::printf("centre depth: worst error %.2e m over %d fruitlets\n", worst, checked);
   // Every pixel is labelled exactly where some analytic ray hits a fruitlet.
   int mismatches = 0;
   for (int v = 0; v < camera.height(); v += 3)
@@ -85,9 +90,12 @@ TEST(SimRender, CentreDepthInAGeneratedTreeWithWind) {
   const StereoFrame frame = renderer.render(camera, pose, options, wind, rng);
   ASSERT_EQ(frame.wind.size(), scene.clusters.size());
   int checked = 0;
+  double worst = 0;
   for (const Fruitlet& f : scene.fruitlets)
-    expectCentreDepth(frame, camera, pose, f, wind[f.cluster], &checked);
+    expectCentreDepth(frame, camera, pose, f, wind[f.cluster], &checked, &worst);
   EXPECT_GE(checked, 3);
+  std::printf("centre depth in a tree with wind: worst error %.2e m over %d fruitlets\n", worst,
+              checked);
 }
 
 // Minor axis of a binary mask from its second moments: a filled ellipse with
@@ -120,7 +128,10 @@ TEST(SimRender, FaceOnMaskMinorAxisIsFocalTimesDiameterOverDepth) {
     Rng rng(2);
     const StereoFrame frame = renderStereo(scene, camera, pose, exact(), rng);
     const double expected = camera.fx() * diameter / depth;
-    EXPECT_NEAR(maskMinorAxis(frame.instances, 1), expected, 1.0) << "diameter " << diameter;
+    const double measured = maskMinorAxis(frame.instances, 1);
+    std::printf("face-on %.1f mm at %.2f m: mask minor axis %.2f px, f*d/z %.2f px\n",
+                diameter * 1000, depth, measured, expected);
+    EXPECT_NEAR(measured, expected, 1.0) << "diameter " << diameter;
   }
 }
 
@@ -293,7 +304,8 @@ TEST(SimRender, WindMovesAClusterRigidly) {
   const Vector3d offset(0.006, 0, -0.004);
   const StereoFrame moved = renderer.render(camera, pose, exact(), {offset}, rng);
   int checked = 0;
-  expectCentreDepth(moved, camera, pose, scene.fruitlets[0], offset, &checked);
+  double worst = 0;
+  expectCentreDepth(moved, camera, pose, scene.fruitlets[0], offset, &checked, &worst);
   EXPECT_EQ(checked, 1);
   const Eigen::Vector2d rest = camera.project(pose.inverse() * centre);
   EXPECT_EQ(moved.instances.at<std::uint16_t>(int(rest.y()), int(rest.x()) - 22), 0)
