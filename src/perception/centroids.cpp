@@ -51,8 +51,17 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
   if (disparity.type() != CV_32FC1) throw Error("centroids: disparity must be CV_32FC1");
   if (mask.type() != CV_16UC1 || mask.size() != disparity.size())
     throw Error("centroids: mask must be CV_16UC1 of the disparity's size");
+  std::map<int, int> pixels;
+  for (int v = 0; v < mask.rows; ++v) {
+    const std::uint16_t* labels = mask.ptr<std::uint16_t>(v);
+    for (int u = 0; u < mask.cols; ++u)
+      if (labels[u]) ++pixels[labels[u]];
+  }
   std::vector<DetectionCentroid> centroids;
   for (const auto& [label, points] : pointsByLabel(disparity, mask, camera, options)) {
+    if (static_cast<int>(points.size()) < options.min_points ||
+        points.size() < options.min_valid_fraction * pixels[label])
+      continue;
     const double median = medianDepth(points);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
@@ -65,7 +74,7 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
       sum += world;
       ++count;
     }
-    if (count < std::max(options.min_points, 1)) continue;
+    if (count == 0) continue;
     centroids.push_back({label, sum / count, count});
   }
   return centroids;

@@ -23,7 +23,12 @@ struct CentroidOptions {
   /// Points farther than this from the detection's median depth are left
   /// out (metres; < 0 keeps all): background leaking into a mask.
   double max_depth_deviation = 0.015;
-  int min_points = 1;  // a detection with fewer valid points has no centroid
+  /// A detection with fewer valid points than `min_points`, or than
+  /// `min_valid_fraction` of its pixels, has no centroid: where stereo
+  /// failed over most of a mask, the few points left are mostly mismatches
+  /// (on simulator captures such detections lay 8-17 cm from their fruitlet).
+  int min_points = 20;
+  double min_valid_fraction = 0.3;
 };
 
 struct DetectionCentroid {
