@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
         .flag("no-noise", "noise-free images")
         .option("seed", "0", "seed of wind and noise")
         .flag("preview", "also write preview/NNNNNN.png: left image with fruitlet outlines")
+        .flag("overwrite", "replace the frames of an existing capture folder")
         .option("scale", "1", "image scale relative to the 1440x1080 field camera")
         .option("threads", "0", "render threads (0 = all cores)");
     std::vector<char*> argv_long(argv, argv + argc);
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     fvp::sim::CaptureOptions options;
     options.truth = args.has("truth");
     options.preview = args.has("preview");
+    options.overwrite = args.has("overwrite");
     options.seed = static_cast<std::uint64_t>(seed);
     options.render.wind = !args.has("no-wind");
     options.render.noise = !args.has("no-noise");

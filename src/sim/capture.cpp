@@ -58,6 +58,13 @@ cv::Scalar bgr(const PaletteColor& c) { return cv::Scalar(c.rgb[2], c.rgb[1], c.
 void writeSimCapture(const Scene& scene, const StereoCamera& camera, const std::vector<Pose>& poses,
                      const fs::path& root, const CaptureOptions& options,
                      const std::function<void(int, int)>& progress) {
+  if (fs::is_directory(root) && !CaptureFolder::open(root).frames().empty()) {
+    if (!options.overwrite)
+      throw Error(root, "already holds frames (write to a new folder, or overwrite)");
+    // Stale frames of a longer earlier capture must not survive.
+    for (const char* part : {"images", "poses", "disparities", "masks", "truth", "preview"})
+      fs::remove_all(root / part);
+  }
   CaptureFolder folder = CaptureFolder::create(root, camera);
   writeGroundTruth(folder.file("ground_truth.yaml"), groundTruth(scene));
   Renderer renderer(scene);

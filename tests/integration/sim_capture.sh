@@ -59,4 +59,16 @@ cmp -s "$WORK/cap/images/left/000001.png" "$WORK/cap2/images/left/000001.png" ||
 "$TOOLS/fvp-sim-capture" --scene "$WORK/a.yaml" --poses "$WORK/poses.yaml" -o "$WORK/cap3" \
   --scale 0.25 --seed 4 --no-wind --no-noise 2>/dev/null
 cmp -s "$WORK/cap/images/left/000001.png" "$WORK/cap3/images/left/000001.png" && fail "--no-noise changed nothing"
+# An existing capture is not overwritten by accident; --overwrite replaces it.
+set +e
+"$TOOLS/fvp-sim-capture" --scene "$WORK/a.yaml" --poses "$WORK/poses.yaml" -o "$WORK/cap" \
+  --scale 0.25 2>/dev/null
+[ $? -eq 1 ] || fail "writing into an existing capture must exit 1"
+set -e
+head -2 "$WORK/poses.yaml" > "$WORK/one_pose.yaml"
+"$TOOLS/fvp-sim-capture" --scene "$WORK/a.yaml" --poses "$WORK/one_pose.yaml" -o "$WORK/cap" \
+  --scale 0.25 --overwrite 2>/dev/null
+[ ! -e "$WORK/cap/images/left/000001.png" ] || fail "--overwrite left a stale frame"
+[ ! -e "$WORK/cap/truth" ] || fail "--overwrite left stale truth"
+
 echo "sim_capture: ok"

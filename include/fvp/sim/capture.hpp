@@ -33,6 +33,9 @@ struct CaptureOptions {
   bool preview = false;
   std::uint64_t seed = 0;  // wind and noise
   int first_frame = 0;
+  // A folder that already holds frames is an error, unless `overwrite`: then
+  // its images, poses, disparities, masks, truth and preview are removed first.
+  bool overwrite = false;
 };
 
 /// Renders every pose; calls `progress(i, n)` after each frame when given.
