@@ -24,10 +24,8 @@ fvp_add_module(perception
   PUBLIC fvp::io opencv_imgproc opencv_calib3d
   PRIVATE apriltag::apriltag yaml-cpp
   FIND OpenCV)
-# apriltag is also a build-tree interface dependency: sim's tests detect the
-# rendered tag with libapriltag itself (never part of the installed interface).
 fvp_add_module(sim
-  PUBLIC fvp::io $<BUILD_INTERFACE:apriltag::apriltag>
+  PUBLIC fvp::io
   PRIVATE embree apriltag::apriltag yaml-cpp opencv_imgproc Threads::Threads
   FIND OpenCV)
 fvp_add_module(planning

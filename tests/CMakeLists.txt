@@ -24,7 +24,7 @@ fvp_add_module_tests(map)
 fvp_add_module_tests(robot)
 fvp_add_module_tests(sizing)
 fvp_add_module_tests(perception)
-fvp_add_module_tests(sim)
+fvp_add_module_tests(sim apriltag::apriltag)  # tests detect the rendered tag
 fvp_add_module_tests(planning)
 fvp_add_module_tests(experiment)
 
