@@ -17,6 +17,11 @@ FrameCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const P
   cloud.origin = camera_pose.translation();
   const double focal_baseline = camera.fx() * camera.baseline();
   const double max_range_sq = options.max_range * options.max_range;
+  const std::size_t samples =
+      static_cast<std::size_t>((disparity.rows + options.stride - 1) / options.stride) *
+      ((disparity.cols + options.stride - 1) / options.stride);
+  cloud.points.reserve(samples);
+  cloud.roi.reserve(samples);
   for (int v = 0; v < disparity.rows; v += options.stride) {
     const float* row = disparity.ptr<float>(v);
     for (int u = 0; u < disparity.cols; u += options.stride) {

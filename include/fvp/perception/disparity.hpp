@@ -17,7 +17,7 @@ struct SgbmOptions {
   int num_disparities = 320;
   int block_size = 3;
   /// Smoothness penalties; 0 means P1 = 2*cn*b^2, P2 = 5*cn*b^2 (cn channels,
-  /// b block size). Measured on simulator captures (median |error| on fruitlet
+  /// b block size). Measured on four simulator frames (median |error| on fruitlet
   /// pixels): OpenCV's customary 8*cn*b^2 and 32*cn*b^2 give 0.88 px, these
   /// 0.57 px; a fruitlet is a small curved surface that strong smoothing
   /// flattens.
