@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/registration.hpp>
 
@@ -180,6 +181,62 @@ TEST(Registration, RejectsBadOptions) {
   std::vector<RegistrationFrame> frames(1);
   EXPECT_THROW(registerFrames(frames, options), Error);
   EXPECT_TRUE(registerFrames({}).offsets.empty());
+}
+
+}  // namespace
+}  // namespace fvp
+
+namespace fvp {
+namespace {
+
+// Not run by default (the numbers of the report): 40 seeds per configuration,
+// the share of frames within 0.5 mm and the worst error.
+//   fvp_sizing_tests --gtest_also_run_disabled_tests --gtest_filter='*RegistrationSweep*'
+TEST(DISABLED_RegistrationSweep, FramesWithinHalfAMillimetre) {
+  struct Case {
+    const char* name;
+    double separation, clearance, spurious;
+  };
+  for (const Case& c :
+       {Case{"fruitlets >= 2 cm apart, spurious >= 2 cm from them", 0.02, 0.02, 0.2},
+        Case{"fruitlets >= 2 cm apart, spurious anywhere", 0.02, 0, 0.2},
+        Case{"fruitlets >= 1.5 cm apart, spurious anywhere", 0.015, 0, 0.2},
+        Case{"fruitlets >= 2 cm apart, no spurious", 0.02, 0, 0}}) {
+    test::SyntheticOptions options;
+    options.min_separation = c.separation;
+    options.spurious_clearance = c.clearance;
+    options.spurious = c.spurious;
+    int frames = 0, within = 0;
+    double worst = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
+      for (double error : frameErrors(s, registerFrames(s.frames).offsets)) {
+        ++frames;
+        within += error < 0.0005;
+        worst = std::max(worst, error);
+      }
+    }
+    std::printf("%s: %d/%d frames within 0.5 mm, worst %.3f mm\n", c.name, within, frames,
+                worst * 1e3);
+  }
+}
+
+TEST(DISABLED_RegistrationSweep, AgreementWithGradientDescent) {
+  for (double separation : {0.02, 0.015}) {
+    test::SyntheticOptions options;
+    options.min_separation = separation;
+    double worst = 0;
+    for (std::uint64_t seed = 11; seed <= 30; ++seed) {
+      const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
+      const RegistrationResult ceres = registerFrames(s.frames);
+      const std::vector<Eigen::Vector3d> reference =
+          GradientDescent{s.frames, 0.007, 0.01, s.fixed_index}.solve();
+      for (std::size_t i = 0; i < reference.size(); ++i)
+        worst = std::max(worst, (ceres.offsets[i] - reference[i]).norm());
+    }
+    std::printf("fruitlets >= %.1f cm apart: Ceres vs gradient descent, worst %.4f mm (20 seeds)\n",
+                separation * 100, worst * 1e3);
+  }
 }
 
 }  // namespace
