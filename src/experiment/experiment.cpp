@@ -1,3 +1,4 @@
+#include <atomic>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/progress.hpp>
@@ -6,8 +7,6 @@
 #include <fvp/io/csv.hpp>
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/sizing/size_plot.hpp>
-
-#include <atomic>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -38,8 +37,8 @@ void writeTrialsCsv(const fs::path& file, const std::vector<TrialResult>& trials
 TrialResult readTrialResult(const Trial& trial, const fs::path& folder) {
   TrialResult result;
   result.trial = trial;
-  result.evaluation = evaluateSizes(readSizes(folder / "sizes.csv"),
-                                    readGroundTruth(folder / "ground_truth.yaml"));
+  result.evaluation =
+      evaluateSizes(readSizes(folder / "sizes.csv"), readGroundTruth(folder / "ground_truth.yaml"));
   result.metrics = metricsOf(result.evaluation);
   result.views = static_cast<int>(CaptureFolder::open(folder).frames(Stream::Pose).size());
   return result;

@@ -1,9 +1,8 @@
+#include <cmath>
+#include <cstdio>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/experiment/results_table.hpp>
 #include <fvp/io/csv.hpp>
-
-#include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace fvp::experiment {

@@ -1,8 +1,7 @@
+#include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/experiment/trial_plan.hpp>
-
-#include <cstdio>
 
 namespace fvp::experiment {
 

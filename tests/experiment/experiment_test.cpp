@@ -1,13 +1,13 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
 #include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/tables.hpp>
-
-#include <gtest/gtest.h>
-
-#include <atomic>
 #include <set>
 
 namespace fvp::experiment {
@@ -38,7 +38,8 @@ TEST(TrialPlan, MoreTrialsKeepTheScenesAlreadyPlanned) {
   for (const Trial& t : a) {
     bool found = false;
     for (const Trial& u : b)
-      found |= u.method == t.method && u.sceneName() == t.sceneName() && u.scene_seed == t.scene_seed;
+      found |=
+          u.method == t.method && u.sceneName() == t.sceneName() && u.scene_seed == t.scene_seed;
     EXPECT_TRUE(found) << t.method << " " << t.sceneName();
   }
   EXPECT_THROW(preset("nope"), Error);

@@ -6,12 +6,11 @@
 // atomically, last). A trial folder without it is an interrupted trial: it is
 // wiped and run again. Killing the harness loses at most the trials running.
 
+#include <filesystem>
+#include <functional>
 #include <fvp/experiment/results_table.hpp>
 #include <fvp/experiment/trial_plan.hpp>
 #include <fvp/sizing/metrics.hpp>
-
-#include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,9 +33,9 @@ struct TrialResult {
 TrialResult readTrialResult(const Trial& trial, const std::filesystem::path& folder);
 
 struct ExperimentReport {
-  std::vector<TrialResult> trials;     // finished trials, in plan order
-  std::vector<MethodColumn> columns;   // pooled per method, in options.methods order
-  std::vector<std::string> failures;   // "method scene: error" of trials that failed
+  std::vector<TrialResult> trials;    // finished trials, in plan order
+  std::vector<MethodColumn> columns;  // pooled per method, in options.methods order
+  std::vector<std::string> failures;  // "method scene: error" of trials that failed
 };
 
 /// Runs the plan's missing trials with `runner`, `options.jobs` at a time,

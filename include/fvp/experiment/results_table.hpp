@@ -1,9 +1,8 @@
 #pragma once
 // Table I: pooled metrics per planner variant beside the paper's figures.
 
-#include <fvp/io/tables.hpp>
-
 #include <filesystem>
+#include <fvp/io/tables.hpp>
 #include <map>
 #include <optional>
 #include <string>

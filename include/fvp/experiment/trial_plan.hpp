@@ -17,10 +17,10 @@ const std::vector<std::string>& tableMethods();
 struct ExperimentOptions {
   std::vector<std::string> methods = tableMethods();
   std::vector<std::string> topologies = {"spindle", "central-leader", "bi-axis"};
-  int trials = 16;              // per topology
-  double budget_s = 120;        // planning + execution budget per trial
-  int jobs = 2;                 // trials run at once
-  std::uint64_t seed = 2023;    // base seed: scene seeds derive from it
+  int trials = 16;                        // per topology
+  double budget_s = 120;                  // planning + execution budget per trial
+  int jobs = 2;                           // trials run at once
+  std::uint64_t seed = 2023;              // base seed: scene seeds derive from it
   std::string compute_time = "measured";  // how planner compute is charged
 };
 

@@ -1,0 +1,135 @@
+// fvp-experiment: the paper's Table I, every planner variant over many
+// simulated trials, resumable.
+#include <fvp/core/error.hpp>
+#include <fvp/experiment/experiment.hpp>
+#include <fvp/experiment/subprocess.hpp>
+#include <fvp/experiment/trial_runner.hpp>
+#include <iostream>
+#include <sstream>
+
+#include "cli.hpp"
+
+namespace {
+
+using namespace fvp::experiment;
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
+  ExperimentOptions options = preset(args.get("preset"));
+  if (args.has("methods")) options.methods = splitList(args.get("methods"));
+  if (args.has("topologies")) options.topologies = splitList(args.get("topologies"));
+  if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials"));
+  if (args.has("budget")) options.budget_s = args.number("budget");
+  if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs"));
+  options.seed = static_cast<std::uint64_t>(args.integer("seed"));
+  options.compute_time = args.get("compute-time");
+  if (options.trials < 1 || options.jobs < 1 || !(options.budget_s > 0))
+    throw fvp::cli::UsageError("--trials, --jobs and --budget must be positive");
+  return options;
+}
+
+// The arguments that make a child process run exactly one trial.
+std::vector<std::string> childArguments(const Trial& trial, const std::filesystem::path& folder,
+                                        const ExperimentOptions& options) {
+  std::ostringstream budget;
+  budget.precision(17);
+  budget << options.budget_s;
+  return {currentExecutable().string(),
+          "--run-trial",
+          folder.string(),
+          "--method",
+          trial.method,
+          "--topology",
+          trial.topology,
+          "--foliage",
+          trial.foliage,
+          "--scene-seed",
+          std::to_string(trial.scene_seed),
+          "--index",
+          std::to_string(trial.index),
+          "--budget",
+          budget.str(),
+          "--compute-time",
+          options.compute_time};
+}
+
+void runOneTrial(const fvp::cli::Args& args) {
+  ExperimentOptions options = preset("quick");
+  options.budget_s = args.number("budget");
+  options.compute_time = args.get("compute-time");
+  Trial trial{args.get("method"), args.get("topology"), args.get("foliage"),
+              static_cast<int>(args.integer("index")),
+              static_cast<std::uint64_t>(std::stoull(args.get("scene-seed")))};
+  TrialSettings settings;
+  settings.workspace = defaultWorkspace();
+  runTrial(trial, args.get("run-trial"), options, settings);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fvp::cli::run("fvp-experiment", [&] {
+    fvp::cli::Args args(
+        "fvp-experiment", "--preset paper|quick -o RESULTS [options]",
+        "Runs the paper's Table I: for each tree topology and trial, one seeded scene; every\n"
+        "planner variant runs on the same scenes (fvp-run -> fvp-size -> fvp-eval), one trial\n"
+        "per job at a time, each in its own process (log: <trial>/trial.log). Resumable: a\n"
+        "trial whose metrics.json exists is skipped, an interrupted one is redone. Writes\n"
+        "RESULTS/table.md (Table I layout, the paper's figures beside ours), table.csv,\n"
+        "trials.csv, plots/<method>.svg and trials/<method>/<scene>/ capture folders.\n"
+        "presets: paper = 3 topologies x 16 trials, 120 s; quick = 3 topologies x 1 trial.");
+    args.option("preset", "quick", "paper | quick")
+        .option("out", "", "results folder (also -o)")
+        .option("methods", "", "comma-separated variants (default: all eight of Table I)")
+        .option("topologies", "", "comma-separated topologies (default: all three)")
+        .option("trials", "", "trials per topology (overrides the preset)")
+        .option("budget", "", "seconds per trial (default: the preset's, 120)")
+        .option("jobs", "", "trials run at once (default 2)")
+        .option("seed", "2023", "base seed of the scenes")
+        .option("compute-time", "measured", "measured | fixed planner compute charging")
+        .flag("tabulate", "only re-tabulate the finished trials")
+        // One trial in this process (used by the harness for its child processes).
+        .option("run-trial", "", "internal: run one trial into this folder")
+        .option("method", "", "internal, with --run-trial")
+        .option("topology", "", "internal, with --run-trial")
+        .option("foliage", "", "internal, with --run-trial")
+        .option("scene-seed", "", "internal, with --run-trial")
+        .option("index", "0", "internal, with --run-trial");
+    std::vector<char*> argv_long(argv, argv + argc);
+    static char out_flag[] = "--out";
+    for (auto& a : argv_long)
+      if (std::string(a) == "-o") a = out_flag;
+    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+
+    if (args.has("run-trial") && !args.get("run-trial").empty()) {
+      runOneTrial(args);
+      return 0;
+    }
+    if (!args.has("out") || args.get("out").empty())
+      throw fvp::cli::UsageError("-o RESULTS is required");
+    const ExperimentOptions options = optionsFrom(args);
+    const std::filesystem::path results = args.get("out");
+    const TrialRunner inChildProcess = [](const Trial& trial, const std::filesystem::path& folder,
+                                          const ExperimentOptions& o) {
+      const auto log = folder / "trial.log";
+      const int status = runProcess(childArguments(trial, folder, o), log);
+      if (status != 0)
+        throw fvp::Error(log, "trial exited with " + std::to_string(status) + ": " + lastLine(log));
+    };
+    const ExperimentReport report = args.has("tabulate")
+                                        ? tabulate(options, results)
+                                        : runExperiment(options, results, inChildProcess);
+    std::cout << tableMarkdown(report.columns);
+    for (const auto& failure : report.failures) std::cerr << "fvp-experiment: " << failure << "\n";
+    std::cout << "results: " << (results / "table.md").string() << ", plots in "
+              << (results / "plots").string() << "\n";
+    return report.failures.empty() ? 0 : 1;
+  });
+}
