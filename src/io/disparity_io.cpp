@@ -7,7 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <regex>
+#include <algorithm>
+#include <cstdio>
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -40,10 +41,17 @@ cv::Mat readNpy(const fs::path& file) {
     throw Error(file, ".npy disparity must be little-endian float32 ('<f4')");
   if (header.find("'fortran_order': False") == std::string::npos)
     throw Error(file, ".npy disparity must be in C order");
-  std::smatch shape;
-  if (!std::regex_search(header, shape, std::regex(R"('shape':\s*\(\s*(\d+)\s*,\s*(\d+)\s*,?\s*\))")))
+  // The shape tuple, e.g. "'shape': (1080, 1440), ": exactly two integers.
+  const auto at = header.find("'shape'");
+  const auto open = at == std::string::npos ? at : header.find('(', at);
+  const auto close = open == std::string::npos ? open : header.find(')', open);
+  if (close == std::string::npos) throw Error(file, ".npy header has no shape");
+  std::string dims = header.substr(open + 1, close - open - 1);
+  while (!dims.empty() && (dims.back() == ' ' || dims.back() == ',')) dims.pop_back();
+  int rows = 0, cols = 0;
+  if (std::count(dims.begin(), dims.end(), ',') != 1 ||
+      std::sscanf(dims.c_str(), "%d , %d", &rows, &cols) != 2 || rows <= 0 || cols <= 0)
     throw Error(file, ".npy disparity must be a 2-D array");
-  const int rows = std::stoi(shape[1]), cols = std::stoi(shape[2]);
   const std::size_t data_bytes = std::size_t(rows) * cols * sizeof(float);
   if (bytes.size() < offset + header_len + data_bytes)
     throw Error(file, "truncated .npy data: expected " + std::to_string(data_bytes) + " bytes");
