@@ -236,6 +236,7 @@ bool Session::step() {
   std::optional<Candidate> chosen;
   PlanResult plan;
   int idle_rounds = 0;
+  bool tried_any = false;  // some candidate was above the threshold
   while (!chosen) {
     if (budget_.spent()) {
       result_.stop_reason = "budget";
@@ -260,6 +261,7 @@ bool Session::step() {
     while (attempts < cfg_.planner.max_attempts && !budget_.spent()) {
       std::optional<Candidate> candidate = heap.popAbove(planner_->threshold());
       if (!candidate) break;
+      tried_any = true;
       ++attempts;
       PlanOptions options = cfg_.motion;
       options.seed = nextMotionSeed();
@@ -275,7 +277,9 @@ bool Session::step() {
     record.attempts += attempts;
     planner_->roundFinished(chosen);
     if (!chosen && ++idle_rounds >= kGiveUpAfterRounds) {
-      result_.stop_reason = "unreachable";
+      // Nothing worth a move (every utility at or below the threshold), or
+      // nothing the robot could reach.
+      result_.stop_reason = tried_any ? "unreachable" : "converged";
       break;
     }
   }

@@ -85,7 +85,10 @@ struct RunResult {
   double budget_s = 0;
   double budget_used_s = 0;
   double wall_s = 0;              // wall time of the whole session
-  std::string stop_reason;        // "budget", "exhausted" (EDS), "unreachable"
+  /// "budget"; "exhausted" (EDS: sphere used up); "converged" (no candidate
+  /// above the utility threshold over 12 rounds, the last 9 around the
+  /// Attention Region); "unreachable" (candidates above it, none reachable).
+  std::string stop_reason;
   AttentionRegion attention;
   double initial_unknown_m3 = 0;  // unknown volume in the Attention Region before any scan
   double final_unknown_m3 = 0;
