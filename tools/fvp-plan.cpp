@@ -1,7 +1,6 @@
 // fvp-plan: one planning step on files: map + Attention Region + current
 // camera pose -> ranked viewpoint candidates (for robots driven by other code).
-#include "cli.hpp"
-
+#include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/io/attention_io.hpp>
 #include <fvp/io/capture_folder.hpp>
@@ -9,11 +8,11 @@
 #include <fvp/map/map_files.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
-
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <sstream>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -73,10 +72,9 @@ int main(int argc, char** argv) {
     const fvp::DualMap map = fvp::readMapFiles(args.positional().front());
     const fvp::AttentionRegion attention = fvp::readAttention(args.get("attention"));
     const fvp::Pose current = fvp::readPose(args.get("pose"));
-    const fvp::StereoCamera camera =
-        args.has("camera") && !args.get("camera").empty()
-            ? fvp::CaptureFolder::open(args.get("camera")).camera()
-            : fvp::StereoCamera::fieldDefault();
+    const fvp::StereoCamera camera = args.has("camera") && !args.get("camera").empty()
+                                         ? fvp::CaptureFolder::open(args.get("camera")).camera()
+                                         : fvp::StereoCamera::fieldDefault();
     std::optional<fvp::WorkspaceTree> workspace;
     if (has_ws) {
       workspace = fvp::WorkspaceTree::load(args.get("workspace"));
@@ -100,9 +98,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "fvp-plan: %s: %zu ROI frontier targets%s, %zu sampled, %zu in the workspace, "
                  "best utility %.4f\n",
-                 config.name.c_str(), round.targets, round.fallback ? " (sampled around the region)" : "",
-                 round.sampled, round.candidates.size(),
-                 ranked.empty() ? 0.0 : ranked.front().utility);
+                 config.name.c_str(), round.targets,
+                 round.fallback ? " (sampled around the region)" : "", round.sampled,
+                 round.candidates.size(), ranked.empty() ? 0.0 : ranked.front().utility);
     return 0;
   });
 }

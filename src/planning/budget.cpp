@@ -5,19 +5,23 @@ namespace fvp {
 
 const char* phaseName(Phase phase) {
   switch (phase) {
-    case Phase::Sampling: return "sampling";
-    case Phase::Gain: return "gain";
-    case Phase::Motion: return "motion";
-    case Phase::MapUpdate: return "map_update";
-    case Phase::Trajectory: return "trajectory";
-    case Phase::Capture: return "capture";
+    case Phase::Sampling:
+      return "sampling";
+    case Phase::Gain:
+      return "gain";
+    case Phase::Motion:
+      return "motion";
+    case Phase::MapUpdate:
+      return "map_update";
+    case Phase::Trajectory:
+      return "trajectory";
+    case Phase::Capture:
+      return "capture";
   }
   return "?";
 }
 
-bool isComputePhase(Phase phase) {
-  return phase != Phase::Trajectory && phase != Phase::Capture;
-}
+bool isComputePhase(Phase phase) { return phase != Phase::Trajectory && phase != Phase::Capture; }
 
 ComputeTime parseComputeTime(const std::string& name) {
   if (name == "measured") return ComputeTime::Measured;
@@ -37,11 +41,16 @@ Budget::Budget(double total_seconds, ComputeTime mode, const FixedCosts& fixed)
 double Budget::cost(Phase phase, double measured_seconds) const {
   if (mode_ == ComputeTime::Measured || !isComputePhase(phase)) return measured_seconds;
   switch (phase) {
-    case Phase::Sampling: return fixed_.sampling;
-    case Phase::Gain: return fixed_.gain;
-    case Phase::Motion: return fixed_.motion;
-    case Phase::MapUpdate: return fixed_.map_update;
-    default: return measured_seconds;
+    case Phase::Sampling:
+      return fixed_.sampling;
+    case Phase::Gain:
+      return fixed_.gain;
+    case Phase::Motion:
+      return fixed_.motion;
+    case Phase::MapUpdate:
+      return fixed_.map_update;
+    default:
+      return measured_seconds;
   }
 }
 

@@ -25,11 +25,11 @@ std::shared_ptr<const octomap::OcTree> collisionOctree(const DualMap& map) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
-          tree->setNodeValue(octomap::point3d(
-                                 static_cast<float>(c.x() - size / 2 + (i + 0.5) * res),
-                                 static_cast<float>(c.y() - size / 2 + (j + 0.5) * res),
-                                 static_cast<float>(c.z() - size / 2 + (k + 0.5) * res)),
-                             it->getLogOdds(), true);
+          tree->setNodeValue(
+              octomap::point3d(static_cast<float>(c.x() - size / 2 + (i + 0.5) * res),
+                               static_cast<float>(c.y() - size / 2 + (j + 0.5) * res),
+                               static_cast<float>(c.z() - size / 2 + (k + 0.5) * res)),
+              it->getLogOdds(), true);
   }
   tree->updateInnerOccupancy();
   return tree;

@@ -3,10 +3,9 @@
 // dual mode (shared, not copied), else an OcTree built from the single ROI
 // octree's occupied leaves at its resolution. Private to the planning module.
 
-#include <fvp/map/dual_map.hpp>
-
 #include <octomap/OcTree.h>
 
+#include <fvp/map/dual_map.hpp>
 #include <memory>
 
 namespace fvp {

@@ -1,9 +1,7 @@
+#include <Eigen/Geometry>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/fibonacci.hpp>
-
-#include <Eigen/Geometry>
-
-#include <cmath>
 
 namespace fvp {
 namespace {
@@ -14,8 +12,8 @@ const double kGoldenAngle = kPi * (3.0 - std::sqrt(5.0));
 
 Eigen::Vector3d onCap(const Eigen::Matrix3d& frame, double cos_polar, double azimuth) {
   const double sin_polar = std::sqrt(std::max(0.0, 1.0 - cos_polar * cos_polar));
-  return frame * Eigen::Vector3d(sin_polar * std::cos(azimuth), sin_polar * std::sin(azimuth),
-                                 cos_polar);
+  return frame *
+         Eigen::Vector3d(sin_polar * std::cos(azimuth), sin_polar * std::sin(azimuth), cos_polar);
 }
 
 void checkCap(const Eigen::Vector3d& axis, double half_angle) {
@@ -37,8 +35,8 @@ Eigen::Matrix3d frameAround(const Eigen::Vector3d& axis) {
   return frame;
 }
 
-std::vector<Eigen::Vector3d> fibonacciCap(int count, const Eigen::Vector3d& axis,
-                                          double half_angle, double phase) {
+std::vector<Eigen::Vector3d> fibonacciCap(int count, const Eigen::Vector3d& axis, double half_angle,
+                                          double phase) {
   checkCap(axis, half_angle);
   std::vector<Eigen::Vector3d> points;
   if (count <= 0) return points;
@@ -52,8 +50,7 @@ std::vector<Eigen::Vector3d> fibonacciCap(int count, const Eigen::Vector3d& axis
   return points;
 }
 
-Eigen::Vector3d capDirection(const Eigen::Vector3d& axis, double half_angle, double u1,
-                             double u2) {
+Eigen::Vector3d capDirection(const Eigen::Vector3d& axis, double half_angle, double u1, double u2) {
   checkCap(axis, half_angle);
   // Archimedes: height along the axis is uniform for a uniform area measure.
   const double cos_polar = 1.0 - (1.0 - std::cos(half_angle)) * u1;

@@ -1,9 +1,8 @@
+#include <cmath>
+#include <cstdlib>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/planning/planner_config.hpp>
-
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 namespace fvp {
@@ -74,8 +73,8 @@ PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what
   c.description = optional<std::string>(root, "description", "", what);
   try {
     c.sampler = parseSampler(required<std::string>(root, "sampler", what));
-    c.gain_kind = parseGain(optional<std::string>(root, "information_gain",
-                                                  gainName(c.gain_kind), what));
+    c.gain_kind =
+        parseGain(optional<std::string>(root, "information_gain", gainName(c.gain_kind), what));
   } catch (const Error& e) {
     throw Error(what, e.problem());
   }
@@ -113,10 +112,14 @@ std::filesystem::path installDataDir() {
 
 const char* samplerName(SamplerKind kind) {
   switch (kind) {
-    case SamplerKind::RoiFibonacci: return "roi_fibonacci";
-    case SamplerKind::RoiRandom: return "roi_random";
-    case SamplerKind::RandomSphere: return "random_sphere";
-    case SamplerKind::EvenSphere: return "even_sphere";
+    case SamplerKind::RoiFibonacci:
+      return "roi_fibonacci";
+    case SamplerKind::RoiRandom:
+      return "roi_random";
+    case SamplerKind::RandomSphere:
+      return "random_sphere";
+    case SamplerKind::EvenSphere:
+      return "even_sphere";
   }
   return "?";
 }
@@ -131,9 +134,12 @@ SamplerKind parseSampler(const std::string& name) {
 
 const char* gainName(GainKind kind) {
   switch (kind) {
-    case GainKind::Attention: return "attention";
-    case GainKind::Unknown: return "unknown";
-    case GainKind::None: return "none";
+    case GainKind::Attention:
+      return "attention";
+    case GainKind::Unknown:
+      return "unknown";
+    case GainKind::None:
+      return "none";
   }
   return "?";
 }
@@ -224,8 +230,7 @@ std::filesystem::path findPlannerConfig(const std::string& name_or_path) {
   const bool looks_like_path =
       name_or_path.find('/') != std::string::npos ||
       (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
-  if (looks_like_path)
-    throw Error(name_or_path, "no such file");
+  if (looks_like_path) throw Error(name_or_path, "no such file");
   try {
     return findDataFile(std::filesystem::path("configs") / (name_or_path + ".yaml"));
   } catch (const Error& e) {

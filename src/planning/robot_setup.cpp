@@ -1,7 +1,6 @@
+#include <Eigen/Geometry>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/robot_setup.hpp>
-
-#include <Eigen/Geometry>
 
 namespace fvp {
 

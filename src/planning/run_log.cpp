@@ -4,12 +4,35 @@
 namespace fvp {
 
 const std::vector<std::string>& runCsvHeader() {
-  static const std::vector<std::string> header = {
-      "step",      "frame",   "sampling_s", "gain_s",     "motion_s", "map_update_s",
-      "trajectory_s", "capture_s", "charged_s", "budget_used_s", "x",   "y",
-      "z",         "qw",      "qx",         "qy",         "qz",       "ig",
-      "utility",   "candidates", "sampled", "targets",    "rounds",   "attempts",
-      "fallback",  "unknown_m3", "render_wall_s", "perception_wall_s", "write_wall_s"};
+  static const std::vector<std::string> header = {"step",
+                                                  "frame",
+                                                  "sampling_s",
+                                                  "gain_s",
+                                                  "motion_s",
+                                                  "map_update_s",
+                                                  "trajectory_s",
+                                                  "capture_s",
+                                                  "charged_s",
+                                                  "budget_used_s",
+                                                  "x",
+                                                  "y",
+                                                  "z",
+                                                  "qw",
+                                                  "qx",
+                                                  "qy",
+                                                  "qz",
+                                                  "ig",
+                                                  "utility",
+                                                  "candidates",
+                                                  "sampled",
+                                                  "targets",
+                                                  "rounds",
+                                                  "attempts",
+                                                  "fallback",
+                                                  "unknown_m3",
+                                                  "render_wall_s",
+                                                  "perception_wall_s",
+                                                  "write_wall_s"};
   return header;
 }
 
@@ -20,13 +43,35 @@ void writeRunCsv(const std::filesystem::path& file, const std::vector<StepRecord
     const Eigen::Quaterniond q(s.pose.linear());
     auto n = [](double v) { return formatNumber(v); };
     auto z = [](std::size_t v) { return std::to_string(v); };
-    table.addRow({std::to_string(s.step), std::to_string(s.frame), n(s.sampling_s), n(s.gain_s),
-                  n(s.motion_s), n(s.map_update_s), n(s.trajectory_s), n(s.capture_s),
-                  n(s.chargedSeconds()), n(s.budget_used_s), n(t.x()), n(t.y()), n(t.z()),
-                  n(q.w()), n(q.x()), n(q.y()), n(q.z()), n(s.ig), n(s.utility),
-                  z(s.candidates), z(s.sampled), z(s.targets), std::to_string(s.rounds),
-                  std::to_string(s.attempts), s.fallback ? "1" : "0", n(s.unknown_m3),
-                  n(s.render_wall_s), n(s.perception_wall_s), n(s.write_wall_s)});
+    table.addRow({std::to_string(s.step),
+                  std::to_string(s.frame),
+                  n(s.sampling_s),
+                  n(s.gain_s),
+                  n(s.motion_s),
+                  n(s.map_update_s),
+                  n(s.trajectory_s),
+                  n(s.capture_s),
+                  n(s.chargedSeconds()),
+                  n(s.budget_used_s),
+                  n(t.x()),
+                  n(t.y()),
+                  n(t.z()),
+                  n(q.w()),
+                  n(q.x()),
+                  n(q.y()),
+                  n(q.z()),
+                  n(s.ig),
+                  n(s.utility),
+                  z(s.candidates),
+                  z(s.sampled),
+                  z(s.targets),
+                  std::to_string(s.rounds),
+                  std::to_string(s.attempts),
+                  s.fallback ? "1" : "0",
+                  n(s.unknown_m3),
+                  n(s.render_wall_s),
+                  n(s.perception_wall_s),
+                  n(s.write_wall_s)});
   }
   table.write(file);
 }
@@ -46,8 +91,8 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     s.capture_s = table.number(r, "capture_s");
     s.budget_used_s = table.number(r, "budget_used_s");
     const Eigen::Vector3d t(table.number(r, "x"), table.number(r, "y"), table.number(r, "z"));
-    const Eigen::Quaterniond q(table.number(r, "qw"), table.number(r, "qx"),
-                               table.number(r, "qy"), table.number(r, "qz"));
+    const Eigen::Quaterniond q(table.number(r, "qw"), table.number(r, "qx"), table.number(r, "qy"),
+                               table.number(r, "qz"));
     s.pose = makePose(t, q, file.string());
     s.ig = table.number(r, "ig");
     s.utility = table.number(r, "utility");

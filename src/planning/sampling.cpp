@@ -1,10 +1,9 @@
+#include <algorithm>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/fibonacci.hpp>
 #include <fvp/planning/sampling.hpp>
 #include <fvp/robot/workspace_tree.hpp>
-
-#include <algorithm>
-#include <cmath>
 #include <numeric>
 
 namespace fvp {
@@ -59,8 +58,8 @@ std::vector<Candidate> sampleFibonacciAroundTargets(const std::vector<Eigen::Vec
 }
 
 std::vector<Candidate> sampleAroundRegion(const AttentionRegion& attention,
-                                          const SamplingConfig& config,
-                                          const Eigen::Vector3d& axis, Rng& rng) {
+                                          const SamplingConfig& config, const Eigen::Vector3d& axis,
+                                          Rng& rng) {
   std::vector<Candidate> out;
   appendCap(attention.center, config.fallback_points, config.sensor_distance, axis,
             config.cap_half_angle, rng.uniform(0.0, kTwoPi), out);
@@ -92,7 +91,8 @@ std::vector<Candidate> sampleRandomOnSphere(const AttentionRegion& attention,
   for (int i = 0; i < config.random_candidates; ++i) {
     const double u1 = rng.uniform(), u2 = rng.uniform();
     const Eigen::Vector3d d = capDirection(axis, config.cap_half_angle, u1, u2);
-    out.push_back(makeCandidate(attention.center + config.sphere_distance * d, attention.center, i));
+    out.push_back(
+        makeCandidate(attention.center + config.sphere_distance * d, attention.center, i));
   }
   return out;
 }
@@ -108,11 +108,10 @@ std::vector<Candidate> evenSphereViewpoints(const AttentionRegion& attention,
 
 std::size_t keepInWorkspace(std::vector<Candidate>& candidates, const WorkspaceTree& workspace) {
   const std::size_t before = candidates.size();
-  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                  [&](const Candidate& c) {
-                                    return !workspace.contains(c.position());
-                                  }),
-                   candidates.end());
+  candidates.erase(
+      std::remove_if(candidates.begin(), candidates.end(),
+                     [&](const Candidate& c) { return !workspace.contains(c.position()); }),
+      candidates.end());
   return before - candidates.size();
 }
 

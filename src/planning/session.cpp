@@ -1,10 +1,9 @@
 // The closed-loop session (see session.hpp). The loop itself is runLoop; the
 // pieces around it set up the robot, the simulated camera and the output.
-#include "collision_environment.hpp"
-#include "sim_camera.hpp"
-
-#include <fvp/core/error.hpp>
+#include <algorithm>
+#include <cmath>
 #include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/ground_truth_io.hpp>
@@ -17,10 +16,10 @@
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
-
-#include <algorithm>
-#include <cmath>
 #include <optional>
+
+#include "collision_environment.hpp"
+#include "sim_camera.hpp"
 
 namespace fvp {
 namespace {
@@ -44,9 +43,12 @@ void prepareOutput(const std::filesystem::path& output) {
 double nearestPlannedDepth(const PlannerConfig& p) {
   const SamplingConfig& s = p.sampling;
   switch (p.sampler) {
-    case SamplerKind::RoiFibonacci: return s.sensor_distance;
-    case SamplerKind::RoiRandom: return s.min_distance;
-    default: return s.sphere_distance;
+    case SamplerKind::RoiFibonacci:
+      return s.sensor_distance;
+    case SamplerKind::RoiRandom:
+      return s.min_distance;
+    default:
+      return s.sphere_distance;
   }
 }
 
@@ -72,11 +74,11 @@ RobotModel loadRobot(const SessionConfig& cfg) {
 
 Robot::Robot(const sim::Scene& scene, const SessionConfig& cfg) : model(loadRobot(cfg)) {
   const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
-  model.setBasePose(robotBasePose(model, cluster.center(scene.fruitlets),
-                                  -Eigen::Vector3d::UnitY(), cfg.placement));
-  workspace = cfg.workspace ? *cfg.workspace
-                            : buildSessionWorkspace(model, cfg.workspace_samples,
-                                                    cfg.workspace_resolution);
+  model.setBasePose(robotBasePose(model, cluster.center(scene.fruitlets), -Eigen::Vector3d::UnitY(),
+                                  cfg.placement));
+  workspace = cfg.workspace
+                  ? *cfg.workspace
+                  : buildSessionWorkspace(model, cfg.workspace_samples, cfg.workspace_resolution);
   workspace.setBasePose(model.basePose());
   CollisionChecker checker(model);
   checker.setGroundPlane(0.0);
@@ -90,12 +92,18 @@ std::vector<Pose> initialViews(const sim::Scene& scene, double distance) {
   const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
   const Eigen::Vector3d target = cluster.center(scene.fruitlets);
   std::vector<Pose> views;
-  for (double d : {distance, distance + 0.07, distance + 0.14}) views.push_back(sim::frontalView(scene, d));
+  for (double d : {distance, distance + 0.07, distance + 0.14})
+    views.push_back(sim::frontalView(scene, d));
   const double kSwing = 0.4;  // radians
   for (double d : {distance, distance + 0.1})
-    for (const auto& [yaw, pitch] : std::vector<std::pair<double, double>>{
-             {kSwing, 0}, {-kSwing, 0}, {0, kSwing}, {0, -kSwing}, {kSwing, kSwing},
-             {-kSwing, kSwing}, {kSwing, -kSwing}, {-kSwing, -kSwing}}) {
+    for (const auto& [yaw, pitch] : std::vector<std::pair<double, double>>{{kSwing, 0},
+                                                                           {-kSwing, 0},
+                                                                           {0, kSwing},
+                                                                           {0, -kSwing},
+                                                                           {kSwing, kSwing},
+                                                                           {-kSwing, kSwing},
+                                                                           {kSwing, -kSwing},
+                                                                           {-kSwing, -kSwing}}) {
       const Eigen::Vector3d dir(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch),
                                 std::sin(pitch));
       views.push_back(lookAt(target + d * dir, target));
@@ -113,8 +121,7 @@ class Session {
         capture_(CaptureFolder::create(cfg.output, cfg.camera)),
         rng_(cfg.seed) {
     SgbmOptions sgbm;
-    sgbm.num_disparities =
-        disparitiesForDepth(cfg.camera, nearestPlannedDepth(cfg.planner) - 0.03);
+    sgbm.num_disparities = disparitiesForDepth(cfg.camera, nearestPlannedDepth(cfg.planner) - 0.03);
     camera_.emplace(scene, cfg.camera, cfg.render, sgbm, Rng(cfg.seed).fork(1));
   }
 

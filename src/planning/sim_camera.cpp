@@ -1,10 +1,9 @@
 #include "sim_camera.hpp"
 
-#include <fvp/perception/segmentation.hpp>
-#include <fvp/planning/budget.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/perception/segmentation.hpp>
+#include <fvp/planning/budget.hpp>
 
 namespace fvp {
 namespace {
@@ -21,10 +20,9 @@ cv::Rect sphereBox(const StereoCamera& camera, const Pose& pose, const Eigen::Ve
   // off-axis is fine: this is a crop).
   const double half = std::max(camera.fx(), camera.fy()) * radius /
                       std::sqrt(c.z() * c.z() - radius * radius) * 1.15;
-  const cv::Rect box(static_cast<int>(std::floor(p.x() - half)),
-                     static_cast<int>(std::floor(p.y() - half)),
-                     static_cast<int>(std::ceil(2 * half)) + 1,
-                     static_cast<int>(std::ceil(2 * half)) + 1);
+  const cv::Rect box(
+      static_cast<int>(std::floor(p.x() - half)), static_cast<int>(std::floor(p.y() - half)),
+      static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
   return box & cv::Rect(0, 0, camera.width(), camera.height());
 }
 

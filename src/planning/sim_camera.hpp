@@ -10,9 +10,7 @@
 #include <fvp/perception/disparity.hpp>
 #include <fvp/sim/renderer.hpp>
 #include <fvp/sim/scene.hpp>
-
 #include <opencv2/core.hpp>
-
 #include <optional>
 
 namespace fvp {

@@ -1,7 +1,6 @@
+#include <algorithm>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/utility_heap.hpp>
-
-#include <algorithm>
 
 namespace fvp {
 

@@ -5,7 +5,6 @@
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
-
 #include <limits>
 
 namespace fvp {
@@ -101,8 +100,8 @@ std::vector<Candidate> rankCandidates(std::vector<Candidate> candidates) {
 }
 
 void writeViewpointsCsv(const std::filesystem::path& file, const std::vector<Candidate>& ranked) {
-  CsvTable table({"rank", "x", "y", "z", "qw", "qx", "qy", "qz", "target_x", "target_y",
-                  "target_z", "distance", "ig", "cost", "utility"});
+  CsvTable table({"rank", "x", "y", "z", "qw", "qx", "qy", "qz", "target_x", "target_y", "target_z",
+                  "distance", "ig", "cost", "utility"});
   int rank = 0;
   for (const Candidate& c : ranked) {
     const Eigen::Vector3d p = c.position();
@@ -116,11 +115,13 @@ void writeViewpointsCsv(const std::filesystem::path& file, const std::vector<Can
 }
 
 Eigen::Vector3d robotSideOf(const AttentionRegion& attention, const Pose& camera) {
-  Eigen::Vector3d side = attention.tag_pose ? Eigen::Vector3d(attention.tag_pose->linear().col(2))
-                                            : Eigen::Vector3d(camera.translation() - attention.center);
+  Eigen::Vector3d side = attention.tag_pose
+                             ? Eigen::Vector3d(attention.tag_pose->linear().col(2))
+                             : Eigen::Vector3d(camera.translation() - attention.center);
   side.z() = 0;
   if (side.norm() < 1e-6) side = camera.translation() - attention.center;
-  if (side.norm() < 1e-9) throw Error("planner: cannot tell the robot side (camera at the region centre)");
+  if (side.norm() < 1e-9)
+    throw Error("planner: cannot tell the robot side (camera at the region centre)");
   return side.normalized();
 }
 

@@ -1,12 +1,11 @@
 // Planning benchmarks: candidate sampling and one full proposal round
 // (frontiers, sampling, IG, utility) of FVP and SM-FVP-HR on a synthetic map.
-#include <fvp/planning/fibonacci.hpp>
-#include <fvp/planning/utility_heap.hpp>
-#include <fvp/planning/viewpoint_planner.hpp>
-
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <fvp/planning/fibonacci.hpp>
+#include <fvp/planning/utility_heap.hpp>
+#include <fvp/planning/viewpoint_planner.hpp>
 
 namespace {
 
@@ -24,13 +23,12 @@ fvp::DualMap observedMap(fvp::MapMode mode) {
   fvp::DualMap map(region(), config);
   fvp::LabeledCloud cloud;
   cloud.origin = region().center + Eigen::Vector3d(0, -0.4, 0);
-  const Eigen::Vector3d centres[] = {{0, 0, 0}, {0.02, 0, 0.01}, {-0.02, 0.005, 0},
-                                     {0.01, 0.01, -0.02}, {-0.01, -0.01, 0.02}};
+  const Eigen::Vector3d centres[] = {
+      {0, 0, 0}, {0.02, 0, 0.01}, {-0.02, 0.005, 0}, {0.01, 0.01, -0.02}, {-0.01, -0.01, 0.02}};
   for (const auto& c : centres)
     for (double a = -1.5; a <= 1.5; a += 0.05)
       for (double b = -1.5; b <= 1.5; b += 0.05) {
-        const Eigen::Vector3d d(std::sin(a) * std::cos(b), -std::cos(a) * std::cos(b),
-                                std::sin(b));
+        const Eigen::Vector3d d(std::sin(a) * std::cos(b), -std::cos(a) * std::cos(b), std::sin(b));
         cloud.points.push_back(region().center + c + 0.006 * d);
         cloud.roi.push_back(1);
       }
@@ -45,8 +43,8 @@ fvp::DualMap observedMap(fvp::MapMode mode) {
 
 void BM_FibonacciCap(benchmark::State& state) {
   for (auto _ : state)
-    benchmark::DoNotOptimize(fvp::fibonacciCap(static_cast<int>(state.range(0)),
-                                               Eigen::Vector3d(0, -1, 0), 1.0, 0.3));
+    benchmark::DoNotOptimize(
+        fvp::fibonacciCap(static_cast<int>(state.range(0)), Eigen::Vector3d(0, -1, 0), 1.0, 0.3));
 }
 BENCHMARK(BM_FibonacciCap)->Arg(8)->Arg(128);
 
@@ -65,8 +63,8 @@ void proposalRound(benchmark::State& state, fvp::MapMode mode) {
   fvp::PlannerConfig config;  // FVP defaults: 16 targets x 8 points, 32x24 rays
   config.map.mode = mode;
   fvp::ViewpointPlanner planner(config, region(), Eigen::Vector3d(0, -1, 0), 1);
-  const fvp::Pose current = fvp::lookAt(region().center + Eigen::Vector3d(0, -0.4, 0),
-                                        region().center);
+  const fvp::Pose current =
+      fvp::lookAt(region().center + Eigen::Vector3d(0, -0.4, 0), region().center);
   const fvp::StereoCamera camera = fvp::StereoCamera::fieldDefault();
   std::size_t candidates = 0;
   for (auto _ : state) {

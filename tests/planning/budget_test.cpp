@@ -1,6 +1,6 @@
-#include <fvp/planning/budget.hpp>
-
 #include <gtest/gtest.h>
+
+#include <fvp/planning/budget.hpp>
 
 namespace {
 

@@ -1,10 +1,9 @@
-#include <fvp/core/rng.hpp>
-#include <fvp/planning/fibonacci.hpp>
-
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <fvp/core/rng.hpp>
+#include <fvp/planning/fibonacci.hpp>
 
 namespace {
 
@@ -96,8 +95,8 @@ TEST(CapDirection, UniformBySolidAngle) {
 }
 
 TEST(FrameAround, IsRightHandedOrthonormal) {
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, -1, 0),
-                                     Eigen::Vector3d(0.2, 0.1, -3)}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0.2, 0.1, -3)}) {
     const Eigen::Matrix3d f = fvp::frameAround(axis);
     EXPECT_TRUE((f.transpose() * f).isIdentity(1e-12));
     EXPECT_NEAR(f.determinant(), 1.0, 1e-12);

@@ -1,9 +1,8 @@
-#include <fvp/core/error.hpp>
-#include <fvp/planning/planner_config.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/planning/planner_config.hpp>
 
 namespace {
 

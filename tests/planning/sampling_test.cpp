@@ -1,10 +1,9 @@
-#include <fvp/planning/sampling.hpp>
-#include <fvp/robot/workspace_tree.hpp>
-
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <fvp/planning/sampling.hpp>
+#include <fvp/robot/workspace_tree.hpp>
 
 namespace {
 
@@ -150,9 +149,8 @@ TEST(Sampling, CandidatesOutsideTheWorkspaceAreDiscarded) {
   config.points_per_target = 40;
   fvp::Rng rng(6);
   const Eigen::Vector3d target = base * Eigen::Vector3d(0, 0.05, 0.5);
-  std::vector<fvp::Candidate> candidates =
-      fvp::sampleFibonacciAroundTargets({target}, config, base.linear() * -Eigen::Vector3d::UnitY(),
-                                        rng);
+  std::vector<fvp::Candidate> candidates = fvp::sampleFibonacciAroundTargets(
+      {target}, config, base.linear() * -Eigen::Vector3d::UnitY(), rng);
   const std::vector<fvp::Candidate> all = candidates;
   const std::size_t removed = fvp::keepInWorkspace(candidates, workspace);
   EXPECT_EQ(removed + candidates.size(), all.size());

@@ -1,13 +1,12 @@
 // Closed-loop sessions on a generated default scene at half image scale with
 // --compute-time fixed (constants per compute phase), kept short for CI.
-#include <fvp/core/error.hpp>
-#include <fvp/io/capture_folder.hpp>
-#include <fvp/planning/session.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fvp/core/error.hpp>
+#include <fvp/io/capture_folder.hpp>
+#include <fvp/planning/session.hpp>
 #include <map>
 #include <memory>
 
@@ -18,8 +17,7 @@ namespace fs = std::filesystem;
 fvp::StereoCamera halfScaleCamera() {
   const fvp::StereoCamera c = fvp::StereoCamera::fieldDefault();
   return fvp::StereoCamera(c.fx() / 2, c.fy() / 2, (c.cx() + 0.5) / 2 - 0.5,
-                           (c.cy() + 0.5) / 2 - 0.5, c.width() / 2, c.height() / 2,
-                           c.baseline());
+                           (c.cy() + 0.5) / 2 - 0.5, c.width() / 2, c.height() / 2, c.baseline());
 }
 
 // ctest runs every TEST in its own process, so each session is run lazily,
@@ -48,7 +46,8 @@ class SessionTest : public ::testing::Test {
   static const fvp::RunResult& run(const std::string& name, double budget) {
     static std::map<std::string, fvp::RunResult> runs;
     auto it = runs.find(name);
-    if (it == runs.end()) it = runs.emplace(name, fvp::runSession(scene(), config(name, budget))).first;
+    if (it == runs.end())
+      it = runs.emplace(name, fvp::runSession(scene(), config(name, budget))).first;
     return it->second;
   }
 
@@ -134,13 +133,13 @@ TEST_F(SessionTest, SameSeedAndFixedComputeTimeGiveTheSameRun) {
 
 void checkFolder(const fvp::RunResult& r) {
   const fvp::CaptureFolder capture = fvp::CaptureFolder::open(r.output);
-  EXPECT_NO_THROW(capture.validate({fvp::Stream::LeftImage, fvp::Stream::Disparity,
-                                    fvp::Stream::Mask, fvp::Stream::Pose}));
+  EXPECT_NO_THROW(capture.validate(
+      {fvp::Stream::LeftImage, fvp::Stream::Disparity, fvp::Stream::Mask, fvp::Stream::Pose}));
   EXPECT_EQ(static_cast<int>(capture.frames(fvp::Stream::Pose).size()), r.views);
   EXPECT_TRUE(capture.hasAttention());
   EXPECT_TRUE(capture.hasGroundTruth());
-  for (const char* f : {"run.csv", "coarse.bt", "fine.ot", "map.yaml", "planner.yaml",
-                        "session.yaml"})
+  for (const char* f :
+       {"run.csv", "coarse.bt", "fine.ot", "map.yaml", "planner.yaml", "session.yaml"})
     EXPECT_TRUE(fs::exists(capture.file(f))) << f;
   const auto rows = fvp::readRunCsv(capture.file("run.csv"));
   ASSERT_EQ(rows.size(), r.steps.size());

@@ -1,9 +1,8 @@
-#include <fvp/core/rng.hpp>
-#include <fvp/planning/utility_heap.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fvp/core/rng.hpp>
+#include <fvp/planning/utility_heap.hpp>
 
 namespace {
 
@@ -48,7 +47,7 @@ TEST(UtilityHeap, PopAboveStopsAtTheThreshold) {
   EXPECT_EQ(heap.popAbove(0.1)->index, 0);
   EXPECT_EQ(heap.popAbove(0.1)->index, 2);
   EXPECT_FALSE(heap.popAbove(0.1).has_value());
-  EXPECT_EQ(heap.size(), 1u);  // the one below the threshold stays
+  EXPECT_EQ(heap.size(), 1u);                     // the one below the threshold stays
   EXPECT_FALSE(heap.popAbove(0.05).has_value());  // strictly above
   EXPECT_EQ(heap.popAbove(0.0)->index, 1);
   EXPECT_FALSE(heap.popAbove(-1.0).has_value());

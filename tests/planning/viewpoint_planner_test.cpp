@@ -1,10 +1,9 @@
-#include <fvp/map/frontiers.hpp>
-#include <fvp/planning/viewpoint_planner.hpp>
-
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <fvp/map/frontiers.hpp>
+#include <fvp/planning/viewpoint_planner.hpp>
 #include <set>
 #include <tuple>
 
@@ -41,7 +40,9 @@ fvp::DualMap observedMap() {
   return map;
 }
 
-fvp::StereoCamera smallCamera() { return fvp::StereoCamera(290, 290, 179.5, 134.5, 360, 270, 0.06); }
+fvp::StereoCamera smallCamera() {
+  return fvp::StereoCamera(290, 290, 179.5, 134.5, 360, 270, 0.06);
+}
 
 fvp::PlannerConfig fvpConfig() {
   fvp::PlannerConfig c;

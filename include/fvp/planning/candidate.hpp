@@ -2,11 +2,9 @@
 // A viewpoint candidate: a camera pose looking at a target, with its
 // information gain, motion cost and utility once scored.
 
+#include <Eigen/Core>
 #include <fvp/core/pose.hpp>
 #include <fvp/map/information_gain.hpp>
-
-#include <Eigen/Core>
-
 #include <limits>
 
 namespace fvp {

@@ -4,7 +4,6 @@
 // point covers the same solid angle of the cap.
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace fvp {
@@ -14,13 +13,12 @@ namespace fvp {
 /// acos(1 - (1 - cos half_angle) * (i + 0.5) / count) from the axis and
 /// azimuth i * golden_angle + `phase`, so the spiral runs from the pole
 /// outward; a different phase rotates the whole set about the axis.
-std::vector<Eigen::Vector3d> fibonacciCap(int count, const Eigen::Vector3d& axis,
-                                          double half_angle, double phase = 0.0);
+std::vector<Eigen::Vector3d> fibonacciCap(int count, const Eigen::Vector3d& axis, double half_angle,
+                                          double phase = 0.0);
 
 /// A direction drawn uniformly (by solid angle) on the same cap from two
 /// uniform numbers in [0, 1).
-Eigen::Vector3d capDirection(const Eigen::Vector3d& axis, double half_angle, double u1,
-                             double u2);
+Eigen::Vector3d capDirection(const Eigen::Vector3d& axis, double half_angle, double u1, double u2);
 
 /// Two unit vectors completing `axis` (normalised) to a right-handed
 /// orthonormal frame: columns (e1, e2, axis).

@@ -17,11 +17,10 @@
 //
 // Every key but name and sampler is optional (defaults below).
 
+#include <filesystem>
 #include <fvp/map/dual_map.hpp>
 #include <fvp/map/information_gain.hpp>
 #include <fvp/planning/sampling.hpp>
-
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -53,9 +52,9 @@ struct PlannerConfig {
   MapConfig map;
   SamplingConfig sampling;
   GainConfig gain;
-  double alpha = 0.2;       // utility cost weight, per metre
-  double threshold = 0.0;   // a candidate is tried only when its utility is above this
-  int max_attempts = 16;    // IK + motion-planning attempts per heap before resampling
+  double alpha = 0.2;      // utility cost weight, per metre
+  double threshold = 0.0;  // a candidate is tried only when its utility is above this
+  int max_attempts = 16;   // IK + motion-planning attempts per heap before resampling
 
   /// Whether the variant ranks candidates by utility (IG variants).
   bool usesGain() const { return gain_kind != GainKind::None; }

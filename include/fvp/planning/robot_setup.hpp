@@ -11,16 +11,15 @@
 // middle of the UR5's reach: the flange then sits about 0.4-0.7 m from the arm
 // base axis, well inside its 0.85 m reach, over a +-60 degree partial sphere.
 
+#include <Eigen/Core>
 #include <fvp/core/pose.hpp>
 #include <fvp/robot/robot_model.hpp>
-
-#include <Eigen/Core>
 
 namespace fvp {
 
 struct RobotPlacement {
-  double standoff = 0.95;       // target to arm base axis, horizontally, metres
-  double height_offset = -0.15; // arm base height minus target height, metres
+  double standoff = 0.95;        // target to arm base axis, horizontally, metres
+  double height_offset = -0.15;  // arm base height minus target height, metres
 };
 
 /// world <- slider base (the model's root link) for a robot facing `target`

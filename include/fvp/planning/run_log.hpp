@@ -4,10 +4,9 @@
 // candidates were evaluated, and the unknown volume inside the Attention
 // Region after the step's scan was integrated.
 
-#include <fvp/core/pose.hpp>
-
 #include <cstddef>
 #include <filesystem>
+#include <fvp/core/pose.hpp>
 #include <limits>
 #include <string>
 #include <vector>
@@ -20,7 +19,7 @@ struct StepRecord {
   // Seconds charged to the budget in this step, per phase.
   double sampling_s = 0, gain_s = 0, motion_s = 0, map_update_s = 0;
   double trajectory_s = 0, capture_s = 0;
-  double budget_used_s = 0;  // cumulative, after this step
+  double budget_used_s = 0;      // cumulative, after this step
   Pose pose = Pose::Identity();  // camera pose captured from
   double ig = std::numeric_limits<double>::quiet_NaN();
   double utility = std::numeric_limits<double>::quiet_NaN();

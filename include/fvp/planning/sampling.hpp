@@ -6,13 +6,11 @@
 // robot (the robot cannot see a cluster from inside the tree), and the
 // candidates outside the workspace tree are discarded by keepInWorkspace.
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/planning/candidate.hpp>
-
-#include <Eigen/Core>
-
-#include <cstddef>
 #include <vector>
 
 namespace fvp {
@@ -54,8 +52,8 @@ std::vector<Candidate> sampleFibonacciAroundTargets(const std::vector<Eigen::Vec
 /// FVP fallback without ROI frontiers: a Fibonacci cap of fallback_points
 /// viewpoints at sensor_distance around the Attention Region centre.
 std::vector<Candidate> sampleAroundRegion(const AttentionRegion& attention,
-                                          const SamplingConfig& config,
-                                          const Eigen::Vector3d& axis, Rng& rng);
+                                          const SamplingConfig& config, const Eigen::Vector3d& axis,
+                                          Rng& rng);
 
 /// RVP (Zaenker et al.): random_candidates times, a random target, a random
 /// direction on the cap and a random distance in [min_distance, max_distance].

@@ -18,6 +18,9 @@
 // coarse.ot, fine.ot, roi.ply, map.yaml), run.csv (run_log.hpp),
 // planner.yaml (the variant used) and session.yaml (the settings and summary).
 
+#include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/planning/budget.hpp>
@@ -28,10 +31,6 @@
 #include <fvp/robot/workspace_tree.hpp>
 #include <fvp/sim/renderer.hpp>
 #include <fvp/sim/scene.hpp>
-
-#include <cstdint>
-#include <filesystem>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,7 +83,7 @@ struct RunResult {
   int attempts = 0;               // IK + motion-planning attempts over the session
   double budget_s = 0;
   double budget_used_s = 0;
-  double wall_s = 0;              // wall time of the whole session
+  double wall_s = 0;  // wall time of the whole session
   /// "budget"; "exhausted" (EDS: sphere used up); "converged" (no candidate
   /// above the utility threshold over 12 rounds, the last 9 around the
   /// Attention Region); "unreachable" (candidates above it, none reachable).

@@ -3,9 +3,8 @@
 // "Utility"): the highest utility first; equal utilities in sampling order,
 // so a run does not depend on the standard library's heap internals.
 
-#include <fvp/planning/candidate.hpp>
-
 #include <cstddef>
+#include <fvp/planning/candidate.hpp>
 #include <optional>
 #include <vector>
 

@@ -6,6 +6,9 @@
 // utility). The caller pushes a round into a UtilityHeap and tries the
 // candidates in order with IK and motion planning (runSession does).
 
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
@@ -13,11 +16,6 @@
 #include <fvp/map/dual_map.hpp>
 #include <fvp/planning/candidate.hpp>
 #include <fvp/planning/planner_config.hpp>
-
-#include <Eigen/Core>
-
-#include <cstddef>
-#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -63,8 +61,8 @@ class ViewpointPlanner {
 
  private:
   std::vector<Candidate> sample(const DualMap& map, ProposalRound& round, bool fallback);
-  void score(const DualMap& map, const StereoCamera& camera, const Pose& current,
-             unsigned threads, std::vector<Candidate>& candidates) const;
+  void score(const DualMap& map, const StereoCamera& camera, const Pose& current, unsigned threads,
+             std::vector<Candidate>& candidates) const;
 
   PlannerConfig config_;
   AttentionRegion attention_;
