@@ -15,6 +15,6 @@ map:
 sampling:
   sphere_distance: 0.40
   cap_half_angle_deg: 60
-  sphere_points: 12
+  sphere_points: 48         # about as many views as the budget pays for (RS takes ~50)
 motion:
-  max_attempts: 12
+  max_attempts: 48
