@@ -20,6 +20,6 @@ gain:
   max_range: 0.6
 utility:
   alpha: 0.2                 # per metre of camera travel
-  threshold: 0.01
+  threshold: 0.0              # try a view only when its IG outweighs its travel cost
 motion:
   max_attempts: 16
