@@ -4,9 +4,29 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 #include "cli.hpp"
+
+namespace {
+
+// One line per true fruitlet: its caliper size and the size it was given.
+void printMatches(const fvp::GroundTruth& truth, const fvp::Evaluation& evaluation) {
+  std::printf("  %8s %8s %9s %8s\n", "fruitlet", "true mm", "sized mm", "error");
+  for (const fvp::FruitletTruth& t : truth.fruitlets) {
+    const auto match = std::find_if(evaluation.matches.begin(), evaluation.matches.end(),
+                                    [&](const fvp::SizeMatch& m) { return m.truth_id == t.id; });
+    if (match == evaluation.matches.end())
+      std::printf("  %8d %8.2f %9s\n", t.id, t.diameter_mm, "missed");
+    else
+      std::printf("  %8d %8.2f %9.2f %+8.2f\n", t.id, t.diameter_mm, match->predicted_mm,
+                  match->predicted_mm - t.diameter_mm);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-eval", [&] {
@@ -21,7 +41,8 @@ int main(int argc, char** argv) {
         .option("truth", "", "ground_truth.yaml for every capture (default: each capture's own)")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
         .option("gate", "0.01", "largest centre distance of a match, metres")
-        .option("pooled", "", "also write the pooled metrics.json and sizes.svg into this folder");
+        .option("pooled", "", "also write the pooled metrics.json and sizes.svg into this folder")
+        .flag("list", "also print each true fruitlet with its sized match");
     args.parse(argc, argv);
     fvp::MatchOptions match;
     match.gate = args.number("gate");
@@ -40,6 +61,7 @@ int main(int argc, char** argv) {
           evaluations.push_back(fvp::writeEvaluationStep(ws, truth, match));
           std::cout << folder.string() << ": "
                     << fvp::describeMetrics(fvp::metricsOf(evaluations.back())) << "\n";
+          if (args.has("list")) printMatches(truth, evaluations.back());
         });
     if (folders.size() > 1 || args.has("pooled")) {
       const fvp::Evaluation pooled = fvp::poolEvaluations(evaluations);
