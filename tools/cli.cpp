@@ -1,8 +1,7 @@
 #include "cli.hpp"
 
-#include <fvp/core/error.hpp>
-
 #include <cstdlib>
+#include <fvp/core/error.hpp>
 #include <iostream>
 #include <sstream>
 
@@ -65,8 +64,7 @@ void Args::parse(int argc, char** argv) {
   const int n = static_cast<int>(positional_.size());
   if (n < min_positional_)
     throw UsageError("missing " + (positional_name_.empty() ? "argument" : positional_name_));
-  if (max_positional_ >= 0 && n > max_positional_)
-    throw UsageError("too many arguments");
+  if (max_positional_ >= 0 && n > max_positional_) throw UsageError("too many arguments");
 }
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
@@ -81,7 +79,8 @@ double Args::number(const std::string& name) const {
   const std::string text = get(name);
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw UsageError("--" + name + " wants a number, not '" + text + "'");
+  if (text.empty() || *end != '\0')
+    throw UsageError("--" + name + " wants a number, not '" + text + "'");
   return value;
 }
 
@@ -97,7 +96,8 @@ long Args::integer(const std::string& name) const {
 std::string Args::help() const {
   std::ostringstream out;
   out << "usage: " << program_ << " " << usage_ << "\n\n" << description_ << "\n";
-  if (!positional_name_.empty()) out << "\n  " << positional_name_ << "\n      " << positional_help_ << "\n";
+  if (!positional_name_.empty())
+    out << "\n  " << positional_name_ << "\n      " << positional_help_ << "\n";
   out << "\noptions:\n";
   for (const auto& name : order_) {
     const Spec& spec = specs_.at(name);

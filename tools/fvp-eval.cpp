@@ -1,11 +1,11 @@
 // fvp-eval: sizing metrics of capture folders against ground truth
 // (metrics.json, sizes.svg), and their pooled metrics.
 
+#include <algorithm>
+#include <cstdio>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
-#include <algorithm>
-#include <cstdio>
 #include <iostream>
 
 #include "cli.hpp"

@@ -1,12 +1,11 @@
 // fvp-info: validate a capture folder and summarise it.
-#include "cli.hpp"
-
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/csv.hpp>
-
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+
+#include "cli.hpp"
 
 namespace {
 
@@ -55,7 +54,8 @@ std::string text(const fvp::CaptureFolder& folder, const Summary& s) {
       << "  cx cy        " << s.camera.cx() << " " << s.camera.cy() << "\n"
       << "  baseline     " << s.camera.baseline() << " m\n";
   for (const auto& [name, count] : s.streams)
-    out << "  " << std::left << std::setw(13) << name << (count ? std::to_string(count) : "-") << "\n";
+    out << "  " << std::left << std::setw(13) << name << (count ? std::to_string(count) : "-")
+        << "\n";
   out << "  attention    " << (s.attention ? "yes" : "no") << "\n"
       << "  ground truth " << (s.ground_truth ? "yes" : "no") << "\n";
   return out.str();

@@ -14,16 +14,6 @@
 
 namespace {
 
-// The field camera, optionally scaled (smaller images for quick runs and tests).
-fvp::StereoCamera scaledCamera(double scale) {
-  const fvp::StereoCamera c = fvp::StereoCamera::fieldDefault();
-  if (scale == 1.0) return c;
-  const int w = static_cast<int>(std::lround(c.width() * scale));
-  const int h = static_cast<int>(std::lround(c.height() * scale));
-  return fvp::StereoCamera(c.fx() * scale, c.fy() * scale, (c.cx() + 0.5) * scale - 0.5,
-                           (c.cy() + 0.5) * scale - 0.5, w, h, c.baseline());
-}
-
 fvp::FixedCosts parseFixedCosts(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
@@ -145,7 +135,7 @@ int main(int argc, char** argv) {
     config.fixed_costs = parseFixedCosts(args.get("fixed-costs"));
     config.capture_latency_s = args.number("capture-latency");
     config.seed = static_cast<std::uint64_t>(seed);
-    config.camera = scaledCamera(scale);
+    config.camera = fvp::StereoCamera::fieldDefault().scaled(scale);
     config.render.wind = !args.has("no-wind");
     config.render.noise = !args.has("no-noise");
     config.cloud_stride = static_cast<int>(stride);

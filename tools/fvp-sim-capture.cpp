@@ -10,19 +10,7 @@
 
 #include "cli.hpp"
 
-namespace {
-
-// The field camera, optionally scaled (smaller images for quick looks and tests).
-fvp::StereoCamera scaledCamera(double scale) {
-  const fvp::StereoCamera c = fvp::StereoCamera::fieldDefault();
-  if (scale == 1.0) return c;
-  const int w = static_cast<int>(std::lround(c.width() * scale));
-  const int h = static_cast<int>(std::lround(c.height() * scale));
-  return fvp::StereoCamera(c.fx() * scale, c.fy() * scale, (c.cx() + 0.5) * scale - 0.5,
-                           (c.cy() + 0.5) * scale - 0.5, w, h, c.baseline());
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-sim-capture", [&] {
@@ -71,10 +59,11 @@ int main(int argc, char** argv) {
     options.render.wind = !args.has("no-wind");
     options.render.noise = !args.has("no-noise");
     options.render.threads = static_cast<int>(args.integer("threads"));
-    fvp::sim::writeSimCapture(
-        scene, scaledCamera(scale), poses, args.get("out"), options, [](int done, int total) {
-          std::cerr << "fvp-sim-capture: frame " << done << "/" << total << "\n";
-        });
+    fvp::sim::writeSimCapture(scene, fvp::StereoCamera::fieldDefault().scaled(scale), poses,
+                              args.get("out"), options, [](int done, int total) {
+                                std::cerr << "fvp-sim-capture: frame " << done << "/" << total
+                                          << "\n";
+                              });
     return 0;
   });
 }

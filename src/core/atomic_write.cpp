@@ -1,10 +1,10 @@
-#include <fvp/core/atomic_write.hpp>
-#include <fvp/core/error.hpp>
+#include <unistd.h>
 
 #include <atomic>
 #include <fstream>
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -17,9 +17,9 @@ void writeAtomic(const fs::path& path, const std::function<void(const fs::path&)
     if (ec) throw Error(path.parent_path(), "cannot create folder: " + ec.message());
   }
   // Keep the extension last: writers such as cv::imwrite choose the format by it.
-  const fs::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp" +
-                                             std::to_string(::getpid()) + "_" +
-                                             std::to_string(counter++) + path.extension().string());
+  const fs::path tmp =
+      path.parent_path() / ("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
+                            std::to_string(counter++) + path.extension().string());
   try {
     write(tmp);
     if (!fs::exists(tmp)) throw Error(path, "writer produced no file");

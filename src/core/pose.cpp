@@ -1,7 +1,6 @@
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/core/pose.hpp>
-
-#include <cmath>
 
 namespace fvp {
 

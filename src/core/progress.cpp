@@ -1,8 +1,8 @@
-#include <fvp/core/progress.hpp>
+#include <unistd.h>
 
 #include <cstdio>
+#include <fvp/core/progress.hpp>
 #include <iostream>
-#include <unistd.h>
 
 namespace fvp {
 

@@ -1,6 +1,5 @@
-#include <fvp/core/rng.hpp>
-
 #include <cmath>
+#include <fvp/core/rng.hpp>
 
 namespace fvp {
 namespace {

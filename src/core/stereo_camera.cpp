@@ -1,7 +1,6 @@
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/core/stereo_camera.hpp>
-
-#include <cmath>
 
 namespace fvp {
 
@@ -20,8 +19,7 @@ StereoCamera StereoCamera::fromCameraInfo(const CameraInfo& left, const CameraIn
   const auto& pr = right.projection;
   if (!(pl[0] > 0) || !(pr[0] > 0)) throw Error("camera_info: projection fx must be positive");
   const double baseline = -pr[3] / pr[0];
-  if (!(baseline > 0))
-    throw Error("camera_info: right projection P[3] must be -fx*baseline < 0");
+  if (!(baseline > 0)) throw Error("camera_info: right projection P[3] must be -fx*baseline < 0");
   return StereoCamera(pl[0], pl[5], pl[2], pl[6], left.width, left.height, baseline);
 }
 
@@ -44,6 +42,14 @@ CameraInfo StereoCamera::rightInfo() const {
 
 StereoCamera StereoCamera::fieldDefault() {
   return StereoCamera(1740.0, 1740.0, 719.5, 539.5, 1440, 1080, 0.06);
+}
+
+StereoCamera StereoCamera::scaled(double scale) const {
+  if (scale == 1.0) return *this;
+  const int w = static_cast<int>(std::lround(width_ * scale));
+  const int h = static_cast<int>(std::lround(height_ * scale));
+  return StereoCamera(fx_ * scale, fy_ * scale, (cx_ + 0.5) * scale - 0.5,
+                      (cy_ + 0.5) * scale - 0.5, w, h, baseline_);
 }
 
 Eigen::Vector2d StereoCamera::project(const Eigen::Vector3d& p) const {

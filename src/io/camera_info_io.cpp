@@ -50,7 +50,8 @@ CameraInfo readCameraInfo(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < data.size() && i < info.distortion.size(); ++i)
       info.distortion[i] = data[i].as<double>();
   }
-  if (root["rectification_matrix"]) info.rectification = readMatrix<9>(root, "rectification_matrix", file);
+  if (root["rectification_matrix"])
+    info.rectification = readMatrix<9>(root, "rectification_matrix", file);
   info.projection = readMatrix<12>(root, "projection_matrix", file);
   return info;
 }

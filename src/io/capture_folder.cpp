@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/io/attention_io.hpp>
 #include <fvp/io/camera_info_io.hpp>
@@ -5,9 +7,6 @@
 #include <fvp/io/disparity_io.hpp>
 #include <fvp/io/image_io.hpp>
 #include <fvp/io/pose_io.hpp>
-
-#include <algorithm>
-#include <cstdio>
 #include <set>
 
 namespace fvp {
@@ -18,9 +17,12 @@ namespace {
 // The accepted file extensions of a stream; the first is what writers use.
 std::vector<std::string> extensions(Stream stream) {
   switch (stream) {
-    case Stream::Pose: return {".yaml"};
-    case Stream::Disparity: return {".tiff", ".tif", ".npy", ".png"};
-    default: return {".png"};
+    case Stream::Pose:
+      return {".yaml"};
+    case Stream::Disparity:
+      return {".tiff", ".tif", ".npy", ".png"};
+    default:
+      return {".png"};
   }
 }
 
@@ -40,11 +42,16 @@ std::string frameName(FrameId id) {
 
 const char* streamName(Stream stream) {
   switch (stream) {
-    case Stream::LeftImage: return "images/left";
-    case Stream::RightImage: return "images/right";
-    case Stream::Disparity: return "disparities";
-    case Stream::Mask: return "masks";
-    case Stream::Pose: return "poses";
+    case Stream::LeftImage:
+      return "images/left";
+    case Stream::RightImage:
+      return "images/right";
+    case Stream::Disparity:
+      return "disparities";
+    case Stream::Mask:
+      return "masks";
+    case Stream::Pose:
+      return "poses";
   }
   return "";
 }
@@ -71,7 +78,8 @@ std::vector<FrameId> CaptureFolder::frames(Stream stream) const {
   const auto accepted = extensions(stream);
   for (const auto& entry : fs::directory_iterator(dir)) {
     const fs::path& p = entry.path();
-    if (std::find(accepted.begin(), accepted.end(), p.extension().string()) == accepted.end()) continue;
+    if (std::find(accepted.begin(), accepted.end(), p.extension().string()) == accepted.end())
+      continue;
     if (const auto id = parseFrameName(p.stem().string())) ids.push_back(*id);
   }
   std::sort(ids.begin(), ids.end());
@@ -186,7 +194,9 @@ void CaptureFolder::writeAttention(const AttentionRegion& region) const {
   fvp::writeAttention(file("attention.yaml"), region);
 }
 bool CaptureFolder::hasGroundTruth() const { return fs::exists(file("ground_truth.yaml")); }
-GroundTruth CaptureFolder::groundTruth() const { return readGroundTruth(file("ground_truth.yaml")); }
+GroundTruth CaptureFolder::groundTruth() const {
+  return readGroundTruth(file("ground_truth.yaml"));
+}
 
 void CaptureFolder::validate(const std::vector<Stream>& required) const {
   camera();

@@ -1,11 +1,10 @@
-#include <fvp/core/atomic_write.hpp>
-#include <fvp/core/error.hpp>
-#include <fvp/io/csv.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
+#include <fvp/io/csv.hpp>
 #include <sstream>
 
 namespace fvp {
@@ -48,7 +47,8 @@ double CsvTable::number(std::size_t row, const std::string& name) const {
 int CsvTable::integer(std::size_t row, const std::string& name) const {
   const double value = number(row, name);
   if (value != static_cast<int>(value))
-    throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name + "': not an integer");
+    throw Error(file_,
+                "line " + std::to_string(row + 2) + ", column '" + name + "': not an integer");
   return static_cast<int>(value);
 }
 

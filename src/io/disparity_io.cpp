@@ -1,14 +1,12 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/disparity_io.hpp>
-
 #include <opencv2/imgcodecs.hpp>
-
-#include <cmath>
-#include <cstring>
-#include <fstream>
-#include <algorithm>
-#include <cstdio>
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -24,7 +22,8 @@ std::string lowerExtension(const fs::path& file) {
 // NumPy .npy, version 1-3, little-endian float32, C order, 2-D.
 cv::Mat readNpy(const fs::path& file) {
   const std::string bytes = readText(file);
-  if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) throw Error(file, "not a .npy file");
+  if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0)
+    throw Error(file, "not a .npy file");
   const int major = static_cast<unsigned char>(bytes[6]);
   std::size_t header_len = 0, offset = 0;
   if (major == 1) {
@@ -32,7 +31,8 @@ cv::Mat readNpy(const fs::path& file) {
     offset = 10;
   } else {
     if (bytes.size() < 12) throw Error(file, "truncated .npy header");
-    for (int i = 0; i < 4; ++i) header_len |= std::size_t(static_cast<unsigned char>(bytes[8 + i])) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+      header_len |= std::size_t(static_cast<unsigned char>(bytes[8 + i])) << (8 * i);
     offset = 12;
   }
   if (bytes.size() < offset + header_len) throw Error(file, "truncated .npy header");
@@ -70,7 +70,8 @@ cv::Mat readDisparity(const fs::path& file) {
     disparity = readNpy(file);
   } else {
     const cv::Mat raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (raw.empty()) throw Error(file, "not a readable disparity image (corrupt or unknown format)");
+    if (raw.empty())
+      throw Error(file, "not a readable disparity image (corrupt or unknown format)");
     if (raw.channels() != 1) throw Error(file, "disparity must have one channel");
     if (ext == ".png") {
       if (raw.depth() != CV_16U) throw Error(file, "PNG disparity must be 16-bit (disparity*256)");

@@ -1,12 +1,10 @@
+#include <array>
+#include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/image_io.hpp>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <array>
-#include <fstream>
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -58,7 +56,8 @@ cv::Size imageSize(const fs::path& file) {
   static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (in.gcount() == 24 && std::equal(kPng, kPng + 8, head.begin())) {
     const auto be32 = [&](int at) {
-      return int(head[at]) << 24 | int(head[at + 1]) << 16 | int(head[at + 2]) << 8 | int(head[at + 3]);
+      return int(head[at]) << 24 | int(head[at + 1]) << 16 | int(head[at + 2]) << 8 |
+             int(head[at + 3]);
     };
     return {be32(16), be32(20)};  // IHDR width, height
   }

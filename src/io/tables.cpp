@@ -1,9 +1,8 @@
+#include <cmath>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/io/tables.hpp>
-
-#include <cmath>
 #include <regex>
 #include <sstream>
 
@@ -25,8 +24,8 @@ std::vector<CentroidRow> readCentroids(const fs::path& file) {
   const auto t = CsvTable::read(file, {"frame", "detection", "x", "y", "z", "points"});
   std::vector<CentroidRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
-    rows.push_back({t.integer(r, "frame"), t.integer(r, "detection"), position(t, r),
-                    t.integer(r, "points")});
+    rows.push_back(
+        {t.integer(r, "frame"), t.integer(r, "detection"), position(t, r), t.integer(r, "points")});
   return rows;
 }
 
@@ -42,7 +41,8 @@ std::vector<RegistrationRow> readRegistration(const fs::path& file) {
   const auto t = CsvTable::read(file, {"frame", "dx", "dy", "dz"});
   std::vector<RegistrationRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
-    rows.push_back({t.integer(r, "frame"), {t.number(r, "dx"), t.number(r, "dy"), t.number(r, "dz")}});
+    rows.push_back(
+        {t.integer(r, "frame"), {t.number(r, "dx"), t.number(r, "dy"), t.number(r, "dz")}});
   return rows;
 }
 
@@ -79,8 +79,8 @@ std::vector<EllipseRow> readEllipses(const fs::path& file) {
 }
 
 void writeEllipses(const fs::path& file, const std::vector<EllipseRow>& rows) {
-  CsvTable t({"frame", "detection", "cx", "cy", "major_px", "minor_px", "angle_deg",
-              "disparity_px", "size_mm"});
+  CsvTable t({"frame", "detection", "cx", "cy", "major_px", "minor_px", "angle_deg", "disparity_px",
+              "size_mm"});
   for (const auto& e : rows)
     t.addRow({cell(e.frame), cell(e.detection), cell(e.cx), cell(e.cy), cell(e.major_px),
               cell(e.minor_px), cell(e.angle_deg), cell(e.disparity_px), cell(e.size_mm)});
@@ -88,8 +88,8 @@ void writeEllipses(const fs::path& file, const std::vector<EllipseRow>& rows) {
 }
 
 std::vector<SizeRow> readSizes(const fs::path& file) {
-  const auto t = CsvTable::read(
-      file, {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
+  const auto t =
+      CsvTable::read(file, {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
   std::vector<SizeRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
     rows.push_back({t.integer(r, "fruitlet"), t.number(r, "size_mm"), t.integer(r, "views"),

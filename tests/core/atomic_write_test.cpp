@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
-
-#include <gtest/gtest.h>
 
 namespace fvp {
 namespace fs = std::filesystem;

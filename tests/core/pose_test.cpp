@@ -1,9 +1,8 @@
-#include <fvp/core/error.hpp>
-#include <fvp/core/pose.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fvp/core/error.hpp>
+#include <fvp/core/pose.hpp>
 #include <limits>
 
 namespace fvp {

@@ -1,8 +1,7 @@
-#include <fvp/core/rng.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fvp/core/rng.hpp>
 
 namespace fvp {
 namespace {

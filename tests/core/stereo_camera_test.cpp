@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <fvp/core/error.hpp>
 #include <fvp/core/stereo_camera.hpp>
-
-#include <gtest/gtest.h>
 
 namespace fvp {
 namespace {
@@ -48,6 +48,19 @@ TEST(StereoCamera, CameraInfoPairRoundTrips) {
   EXPECT_DOUBLE_EQ(back.cx(), 700.5);
   EXPECT_DOUBLE_EQ(back.cy(), 500.25);
   EXPECT_NEAR(back.baseline(), 0.07, 1e-15);
+}
+
+TEST(StereoCamera, ScaledCameraSeesTheSameRaysOnScaledPixelEdges) {
+  const StereoCamera full = StereoCamera::fieldDefault();
+  const StereoCamera half = full.scaled(0.5);
+  EXPECT_EQ(half.width(), 720);
+  EXPECT_EQ(half.height(), 540);
+  EXPECT_EQ(half.baseline(), full.baseline());
+  // A pixel's edges scale with the image: u' + 0.5 = (u + 0.5) / 2.
+  const Eigen::Vector3d p(0.03, -0.02, 0.4);
+  EXPECT_NEAR(half.project(p).x() + 0.5, (full.project(p).x() + 0.5) / 2, 1e-12);
+  EXPECT_NEAR(half.project(p).y() + 0.5, (full.project(p).y() + 0.5) / 2, 1e-12);
+  EXPECT_NEAR(half.disparityFromDepth(0.4), full.disparityFromDepth(0.4) / 2, 1e-12);
 }
 
 }  // namespace

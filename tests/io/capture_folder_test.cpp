@@ -1,11 +1,11 @@
-#include "io_test_support.hpp"
+#include <gtest/gtest.h>
 
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
-
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+
+#include "io_test_support.hpp"
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -88,7 +88,8 @@ TEST(CaptureFolder, ImageSizeMustAgreeWithCameraInfo) {
 
 TEST(CaptureFolder, EightBitMaskFailsValidation) {
   const CaptureFolder folder = makeFolder("mask8", 1);
-  ASSERT_TRUE(cv::imwrite(folder.path(Stream::Mask, 0).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1))));
+  ASSERT_TRUE(
+      cv::imwrite(folder.path(Stream::Mask, 0).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1))));
   EXPECT_THROW(folder.validate(), Error);
 }
 

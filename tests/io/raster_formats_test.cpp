@@ -1,17 +1,16 @@
 // Round trips and error cases of images, masks and disparities.
-#include "io_test_support.hpp"
-
-#include <fvp/core/atomic_write.hpp>
-#include <fvp/core/error.hpp>
-#include <fvp/io/disparity_io.hpp>
-#include <fvp/io/image_io.hpp>
-
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <fvp/core/atomic_write.hpp>
+#include <fvp/core/error.hpp>
+#include <fvp/io/disparity_io.hpp>
+#include <fvp/io/image_io.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "io_test_support.hpp"
 
 namespace fvp {
 namespace {

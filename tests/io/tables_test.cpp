@@ -1,13 +1,12 @@
-#include "io_test_support.hpp"
+#include <gtest/gtest.h>
 
+#include <cmath>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/io/tables.hpp>
 
-#include <gtest/gtest.h>
-
-#include <cmath>
+#include "io_test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -26,7 +25,8 @@ TEST(Tables, EveryTableRoundTripsExactly) {
   EXPECT_EQ(c[0].points, 250);
 
   writeRegistration(dir / "registration.csv", {{5, {0.001, -0.002, 0.0035}}});
-  EXPECT_EQ(readRegistration(dir / "registration.csv")[0].offset, Eigen::Vector3d(0.001, -0.002, 0.0035));
+  EXPECT_EQ(readRegistration(dir / "registration.csv")[0].offset,
+            Eigen::Vector3d(0.001, -0.002, 0.0035));
 
   writeAssociations(dir / "associations.csv", {{0, 1, 4}, {1, 2, -1}});
   const auto a = readAssociations(dir / "associations.csv");
@@ -46,7 +46,8 @@ TEST(Tables, EveryTableRoundTripsExactly) {
   EXPECT_EQ(sb.size_mm, 11.25);
   EXPECT_EQ(sb.views, 4);
   EXPECT_EQ(sb.position, s.position);
-  EXPECT_EQ(readText(dir / "sizes.csv").substr(0, 42), "fruitlet,size_mm,views,frame,detection,x,y");
+  EXPECT_EQ(readText(dir / "sizes.csv").substr(0, 42),
+            "fruitlet,size_mm,views,frame,detection,x,y");
 }
 
 TEST(Tables, MetricsJsonRoundTripsAndWritesNullForUndefined) {

@@ -1,6 +1,6 @@
 // Round trips and error cases of the YAML formats: camera_info, poses,
 // attention, ground truth.
-#include "io_test_support.hpp"
+#include <gtest/gtest.h>
 
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
@@ -9,7 +9,7 @@
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/pose_io.hpp>
 
-#include <gtest/gtest.h>
+#include "io_test_support.hpp"
 
 namespace fvp {
 namespace {
@@ -108,7 +108,8 @@ TEST(PoseIo, NanAndZeroQuaternionsAreNamed) {
                   "translation: {x: 1, y: 2, z: 3}\nquaternion: {w: 0, x: 0, y: 0, z: 0}\n");
   expectError([&] { readPose(dir / "zero.yaml"); }, dir / "zero.yaml", "zero norm");
   writeTextAtomic(dir / "nokey.yaml", "translation: {x: 1, y: 2, z: 3}\n");
-  expectError([&] { readPose(dir / "nokey.yaml"); }, dir / "nokey.yaml", "missing key 'quaternion'");
+  expectError([&] { readPose(dir / "nokey.yaml"); }, dir / "nokey.yaml",
+              "missing key 'quaternion'");
   writeTextAtomic(dir / "type.yaml",
                   "translation: {x: one, y: 2, z: 3}\nquaternion: {w: 1, x: 0, y: 0, z: 0}\n");
   expectError([&] { readPose(dir / "type.yaml"); }, dir / "type.yaml", "wrong type");

@@ -16,10 +16,7 @@ inline StereoCamera croppedCamera(int width, int height) {
 
 /// The field camera scaled down (same field of view).
 inline StereoCamera scaledCamera(double scale) {
-  const StereoCamera c = StereoCamera::fieldDefault();
-  return StereoCamera(c.fx() * scale, c.fy() * scale, (c.cx() + 0.5) * scale - 0.5,
-                      (c.cy() + 0.5) * scale - 0.5, int(std::lround(c.width() * scale)),
-                      int(std::lround(c.height() * scale)), c.baseline());
+  return StereoCamera::fieldDefault().scaled(scale);
 }
 
 /// A scene with one cluster of the given fruitlets, no branches or leaves, and

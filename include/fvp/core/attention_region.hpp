@@ -2,9 +2,8 @@
 // The Attention Region: the sphere around the target cluster that bounds the
 // fine map, the sampling tree and the attention information gain.
 
-#include <fvp/core/pose.hpp>
-
 #include <Eigen/Core>
+#include <fvp/core/pose.hpp>
 #include <optional>
 
 namespace fvp {

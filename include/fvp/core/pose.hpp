@@ -3,7 +3,6 @@
 // coordinates into the world frame (camera-to-world for camera poses).
 
 #include <Eigen/Geometry>
-
 #include <string>
 
 namespace fvp {

@@ -5,7 +5,6 @@
 // distributions differ between implementations).
 
 #include <Eigen/Core>
-
 #include <cstdint>
 
 namespace fvp {

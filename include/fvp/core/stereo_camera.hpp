@@ -5,7 +5,6 @@
 // top-left pixel, as in OpenCV and ROS.
 
 #include <Eigen/Core>
-
 #include <array>
 #include <string>
 
@@ -16,18 +15,17 @@ struct CameraInfo {
   std::string camera_name = "camera";
   int width = 0;
   int height = 0;
-  std::array<double, 9> camera_matrix{};         // K, row-major
+  std::array<double, 9> camera_matrix{};  // K, row-major
   std::string distortion_model = "plumb_bob";
-  std::array<double, 5> distortion{};            // D (rectified images: zeros)
+  std::array<double, 5> distortion{};                              // D (rectified images: zeros)
   std::array<double, 9> rectification{1, 0, 0, 0, 1, 0, 0, 0, 1};  // R
-  std::array<double, 12> projection{};           // P, row-major 3x4
+  std::array<double, 12> projection{};                             // P, row-major 3x4
 };
 
 class StereoCamera {
  public:
   StereoCamera() = default;
-  StereoCamera(double fx, double fy, double cx, double cy, int width, int height,
-               double baseline);
+  StereoCamera(double fx, double fy, double cx, double cy, int width, int height, double baseline);
 
   /// From a rectified left/right camera_info pair: intrinsics from the left P,
   /// baseline = -P_right[3] / P_right[0]. Throws fvp::Error when the pair is
@@ -40,6 +38,10 @@ class StereoCamera {
   /// The simulated default, after the field camera's published calibration:
   /// 1440x1080, fx = fy = 1740 px, baseline 0.06 m.
   static StereoCamera fieldDefault();
+  /// The same camera with images scaled by `scale` (focal lengths and
+  /// principal point scaled about pixel edges; the baseline unchanged), for
+  /// quick runs and tests at lower resolution.
+  StereoCamera scaled(double scale) const;
 
   double fx() const { return fx_; }
   double fy() const { return fy_; }

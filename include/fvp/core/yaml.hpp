@@ -3,12 +3,11 @@
 // that name the file, required keys, and the vector/pose layouts of
 // DESIGN.md section 4.
 
-#include <fvp/core/error.hpp>
-#include <fvp/core/pose.hpp>
-
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fvp/core/error.hpp>
+#include <fvp/core/pose.hpp>
 #include <string>
 
 namespace fvp {

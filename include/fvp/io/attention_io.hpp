@@ -2,9 +2,8 @@
 // attention.yaml: center {x,y,z}, radius (metres), and the tag pose
 // {translation, quaternion} when the region came from a tag.
 
-#include <fvp/core/attention_region.hpp>
-
 #include <filesystem>
+#include <fvp/core/attention_region.hpp>
 
 namespace fvp {
 

@@ -1,9 +1,8 @@
 #pragma once
 // ROS camera_info YAML (camera_calibration_parsers layout).
 
-#include <fvp/core/stereo_camera.hpp>
-
 #include <filesystem>
+#include <fvp/core/stereo_camera.hpp>
 
 namespace fvp {
 

@@ -3,15 +3,13 @@
 // and what sizing reads. Frames are listed from the file names; each part of
 // a frame is loaded only when asked for.
 
+#include <filesystem>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/io/ground_truth_io.hpp>
-
-#include <opencv2/core.hpp>
-
-#include <filesystem>
 #include <map>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,10 +50,10 @@ class CaptureFolder {
   /// The stereo camera of camera_info/{left,right}.yaml (loaded once).
   const StereoCamera& camera() const;
   Pose pose(FrameId id) const;
-  cv::Mat leftImage(FrameId id) const;   // CV_8UC3 BGR, size checked against camera
+  cv::Mat leftImage(FrameId id) const;  // CV_8UC3 BGR, size checked against camera
   cv::Mat rightImage(FrameId id) const;
-  cv::Mat disparity(FrameId id) const;   // CV_32FC1, invalid = 0
-  cv::Mat mask(FrameId id) const;        // CV_16UC1
+  cv::Mat disparity(FrameId id) const;  // CV_32FC1, invalid = 0
+  cv::Mat mask(FrameId id) const;       // CV_16UC1
 
   void writeCamera(const StereoCamera& camera);
   void writePose(FrameId id, const Pose& pose) const;

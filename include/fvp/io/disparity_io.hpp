@@ -4,9 +4,8 @@
 // C order) or 16-bit .png holding disparity*256. NaN and negative values read
 // as 0 (invalid).
 
-#include <opencv2/core.hpp>
-
 #include <filesystem>
+#include <opencv2/core.hpp>
 
 namespace fvp {
 

@@ -1,10 +1,9 @@
 #pragma once
 // ground_truth.yaml (simulation): the target cluster's fruitlets and the tag.
 
-#include <fvp/core/pose.hpp>
-
 #include <Eigen/Core>
 #include <filesystem>
+#include <fvp/core/pose.hpp>
 #include <optional>
 #include <string>
 #include <vector>

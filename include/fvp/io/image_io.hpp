@@ -3,9 +3,8 @@
 // (CV_8UC3); on disk they are ordinary RGB PNGs. Masks are CV_16UC1 labels,
 // 0 = background, k = detection k.
 
-#include <opencv2/core.hpp>
-
 #include <filesystem>
+#include <opencv2/core.hpp>
 
 namespace fvp {
 

@@ -2,9 +2,8 @@
 // Pose files: one pose `{translation: {x,y,z}, quaternion: {w,x,y,z}}`, or a
 // pose list `poses: [ ... ]` (input of fvp-sim-capture, output of planners).
 
-#include <fvp/core/pose.hpp>
-
 #include <filesystem>
+#include <fvp/core/pose.hpp>
 #include <vector>
 
 namespace fvp {

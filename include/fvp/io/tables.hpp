@@ -2,7 +2,6 @@
 // The sizing tables of DESIGN.md section 4 as typed rows, and metrics.json.
 
 #include <Eigen/Core>
-
 #include <filesystem>
 #include <vector>
 
@@ -40,15 +39,15 @@ struct SizeRow {  // sizes.csv: fruitlet,size_mm,views,frame,detection,x,y,z
   int fruitlet = 0;
   double size_mm = 0;
   int views = 0;
-  int frame = 0;      // the view that set the size
+  int frame = 0;  // the view that set the size
   int detection = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, metres, registered
 };
 
 struct Metrics {  // metrics.json
-  double mp = 0;      // % of ground-truth fruitlets matched
+  double mp = 0;  // % of ground-truth fruitlets matched
   double mae_mm = 0;
-  double mape = 0;    // %
+  double mape = 0;  // %
   double r2 = 0;
   int gt = 0;
   int matched = 0;

@@ -1,8 +1,7 @@
 // Writes and reads back a pose and a camera through the installed fvp::io.
+#include <filesystem>
 #include <fvp/io/camera_info_io.hpp>
 #include <fvp/io/pose_io.hpp>
-
-#include <filesystem>
 #include <iostream>
 
 int main(int argc, char** argv) {
