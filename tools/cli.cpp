@@ -36,6 +36,8 @@ Args& Args::positionals(const std::string& name, int min, int max, const std::st
 void Args::parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
+    // "-o" is the short form of the tool's output option, --out or --output.
+    if (arg == "-o") arg = specs_.count("out") ? "--out" : "--output";
     if (arg.rfind("--", 0) != 0 || arg == "--") {
       positional_.push_back(arg);
       continue;

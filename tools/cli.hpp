@@ -28,7 +28,8 @@ class Args {
   /// Positional arguments: `min` required, `max` at most (-1 = any number).
   Args& positionals(const std::string& name, int min, int max, const std::string& help);
 
-  /// Parses argv. Prints help and exits 0 on --help; throws UsageError on bad usage.
+  /// Parses argv. Prints help and exits 0 on --help; throws UsageError on bad
+  /// usage. "-o X" is read as "--out X" (or "--output X" when there is no --out).
   void parse(int argc, char** argv);
 
   bool has(const std::string& name) const;  // flag given, or option given/defaulted

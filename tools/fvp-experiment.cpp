@@ -102,11 +102,7 @@ int main(int argc, char** argv) {
         .option("foliage", "", "internal, with --run-trial")
         .option("scene-seed", "", "internal, with --run-trial")
         .option("index", "0", "internal, with --run-trial");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
 
     if (args.has("run-trial") && !args.get("run-trial").empty()) {
       runOneTrial(args);

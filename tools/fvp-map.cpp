@@ -97,11 +97,7 @@ int main(int argc, char** argv) {
         .option("fine-resolution", "0.003", "fine ROI tree voxel (metres)")
         .option("max-range", "0.6", "sensor max range (metres; <= 0: unlimited)")
         .option("stride", "1", "use every N-th pixel in both directions");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
     const Settings s = settings(args);
     if (!s.out.empty() && args.positional().size() > 1)
       throw fvp::cli::UsageError("-o MAPDIR takes a single CAPTURE");

@@ -53,11 +53,7 @@ int main(int argc, char** argv) {
         .option("seed", "0", "sampling seed")
         .option("threads", "0", "IG threads (0 = all cores)")
         .option("top", "0", "write only the best N (0 = all)");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
     for (const char* required : {"attention", "pose", "out"})
       if (!args.has(required) || args.get(required).empty())
         throw fvp::cli::UsageError(std::string("--") + required + " is required");

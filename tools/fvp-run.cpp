@@ -104,11 +104,7 @@ int main(int argc, char** argv) {
         .flag("no-noise", "noise-free images")
         .flag("right-images", "also write images/right")
         .flag("quiet", "no progress lines");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
     for (const char* required : {"scene", "out"})
       if (!args.has(required) || args.get(required).empty())
         throw fvp::cli::UsageError(std::string("--") + required + " is required");

@@ -10,8 +10,6 @@
 
 #include "cli.hpp"
 
-namespace {}  // namespace
-
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-sim-capture", [&] {
     fvp::cli::Args args(
@@ -36,11 +34,7 @@ int main(int argc, char** argv) {
         .flag("overwrite", "replace the frames of an existing capture folder")
         .option("scale", "1", "image scale relative to the 1440x1080 field camera")
         .option("threads", "0", "render threads (0 = all cores)");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
     for (const char* required : {"scene", "poses", "out"})
       if (!args.has(required) || args.get(required).empty())
         throw fvp::cli::UsageError(std::string("--") + required + " is required");

@@ -22,11 +22,7 @@ int main(int argc, char** argv) {
         .option("seed", "0", "random seed (unsigned integer)")
         .option("out", "", "scene file to write (also -o)")
         .option("truth", "", "also write the target cluster's ground_truth.yaml here");
-    std::vector<char*> argv_long(argv, argv + argc);
-    static char out_flag[] = "--out";
-    for (auto& a : argv_long)
-      if (std::string(a) == "-o") a = out_flag;
-    args.parse(static_cast<int>(argv_long.size()), argv_long.data());
+    args.parse(argc, argv);
     if (!args.has("out") || args.get("out").empty()) throw fvp::cli::UsageError("-o is required");
     fvp::sim::Topology topology;
     fvp::sim::Foliage foliage;

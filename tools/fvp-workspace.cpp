@@ -13,15 +13,6 @@
 
 namespace {
 
-// "-o FILE" is accepted as "--output FILE" (the short form of the usage).
-std::vector<char*> expandShortOutput(int argc, char** argv, std::string& long_name) {
-  long_name = "--output";
-  std::vector<char*> args(argv, argv + argc);
-  for (auto& arg : args)
-    if (std::string(arg) == "-o") arg = long_name.data();
-  return args;
-}
-
 int run(int argc, char** argv) {
   fvp::cli::Args args("fvp-workspace", "--urdf ROBOT.urdf -o workspace.bt [options]",
                       "Samples random joint configurations of the robot (uniform within the\n"
@@ -36,9 +27,7 @@ int run(int argc, char** argv) {
       .option("seed", "0", "random seed")
       .option("threads", "0", "worker threads (0 = all cores)")
       .flag("quiet", "no progress line");
-  std::string long_name;
-  std::vector<char*> expanded = expandShortOutput(argc, argv, long_name);
-  args.parse(static_cast<int>(expanded.size()), expanded.data());
+  args.parse(argc, argv);
 
   const long samples = args.integer("samples");
   const long seed = args.integer("seed");
