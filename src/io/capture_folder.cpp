@@ -32,6 +32,20 @@ std::optional<FrameId> parseFrameName(const std::string& stem) {
   return std::stoi(stem);
 }
 
+void requireCameraSize(const fs::path& file, const cv::Size& size, const StereoCamera& cam) {
+  if (size.width != cam.width() || size.height != cam.height())
+    throw Error(file, "size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                          " disagrees with camera_info " + std::to_string(cam.width()) + "x" +
+                          std::to_string(cam.height()));
+}
+
+// A raster part read by its format's reader, its size checked against camera_info.
+cv::Mat readSized(const fs::path& file, cv::Mat (*read)(const fs::path&), const StereoCamera& cam) {
+  cv::Mat raster = read(file);
+  requireCameraSize(file, raster.size(), cam);
+  return raster;
+}
+
 }  // namespace
 
 std::string frameName(FrameId id) {
@@ -125,41 +139,24 @@ const StereoCamera& CaptureFolder::camera() const {
 }
 
 void CaptureFolder::checkSize(const fs::path& file, const cv::Size& size) const {
-  const StereoCamera& cam = camera();
-  if (size.width != cam.width() || size.height != cam.height())
-    throw Error(file, "size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                          " disagrees with camera_info " + std::to_string(cam.width()) + "x" +
-                          std::to_string(cam.height()));
+  requireCameraSize(file, size, camera());
 }
-
 Pose CaptureFolder::pose(FrameId id) const { return readPose(path(Stream::Pose, id)); }
 
 cv::Mat CaptureFolder::leftImage(FrameId id) const {
-  const fs::path file = path(Stream::LeftImage, id);
-  cv::Mat image = readImage(file);
-  checkSize(file, image.size());
-  return image;
+  return readSized(path(Stream::LeftImage, id), readImage, camera());
 }
 
 cv::Mat CaptureFolder::rightImage(FrameId id) const {
-  const fs::path file = path(Stream::RightImage, id);
-  cv::Mat image = readImage(file);
-  checkSize(file, image.size());
-  return image;
+  return readSized(path(Stream::RightImage, id), readImage, camera());
 }
 
 cv::Mat CaptureFolder::disparity(FrameId id) const {
-  const fs::path file = path(Stream::Disparity, id);
-  cv::Mat disparity = readDisparity(file);
-  checkSize(file, disparity.size());
-  return disparity;
+  return readSized(path(Stream::Disparity, id), readDisparity, camera());
 }
 
 cv::Mat CaptureFolder::mask(FrameId id) const {
-  const fs::path file = path(Stream::Mask, id);
-  cv::Mat mask = readMask(file);
-  checkSize(file, mask.size());
-  return mask;
+  return readSized(path(Stream::Mask, id), readMask, camera());
 }
 
 void CaptureFolder::writeCamera(const StereoCamera& camera) {
