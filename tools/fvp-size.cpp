@@ -24,12 +24,13 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
     throw fvp::cli::UsageError("--disparity wants median or max, not '" + disparity + "'");
   const std::string aggregate = args.get("final");
   if (aggregate == "largest")
-    options.aggregate = fvp::SizeAggregate::Largest;
+    options.final_size.aggregate = fvp::SizeAggregate::Largest;
   else if (aggregate == "median")
-    options.aggregate = fvp::SizeAggregate::Median;
+    options.final_size.aggregate = fvp::SizeAggregate::Median;
   else
     throw fvp::cli::UsageError("--final wants largest or median, not '" + aggregate + "'");
   options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels"));
+  options.final_size.min_fill = args.number("min-fill");
   return options;
 }
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
         .option("disparity", "median", "disparity of a mask: median or max")
         .option("final", "largest", "size of a fruitlet over its views: largest or median")
         .option("min-pixels", "5", "smallest mask sized, pixels")
+        .option("min-fill", "0.9",
+                "views whose mask fills less of its ellipse do not set the size (0: off)")
         .option("bound", "0.01", "registration: largest offset component, metres")
         .option("scale", "0.007", "registration: arctan loss scale, metres")
         .option("tau", "0.007", "association: edge distance threshold, metres")

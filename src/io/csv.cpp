@@ -28,6 +28,10 @@ void CsvTable::addRow(std::vector<std::string> cells) {
   rows_.push_back(std::move(cells));
 }
 
+bool CsvTable::has(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
+}
+
 std::size_t CsvTable::column(const std::string& name) const {
   const auto it = std::find(header_.begin(), header_.end(), name);
   if (it == header_.end()) throw Error(file_, "missing column '" + name + "'");

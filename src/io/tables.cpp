@@ -70,20 +70,23 @@ void writeAssociations(const fs::path& file, const std::vector<AssociationRow>& 
 std::vector<EllipseRow> readEllipses(const fs::path& file) {
   const auto t = CsvTable::read(file, {"frame", "detection", "cx", "cy", "major_px", "minor_px",
                                        "angle_deg", "disparity_px", "size_mm"});
+  const bool has_fill = t.has("fill");
   std::vector<EllipseRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
     rows.push_back({t.integer(r, "frame"), t.integer(r, "detection"), t.number(r, "cx"),
                     t.number(r, "cy"), t.number(r, "major_px"), t.number(r, "minor_px"),
-                    t.number(r, "angle_deg"), t.number(r, "disparity_px"), t.number(r, "size_mm")});
+                    t.number(r, "angle_deg"), t.number(r, "disparity_px"), t.number(r, "size_mm"),
+                    has_fill ? t.number(r, "fill") : 1.0});
   return rows;
 }
 
 void writeEllipses(const fs::path& file, const std::vector<EllipseRow>& rows) {
   CsvTable t({"frame", "detection", "cx", "cy", "major_px", "minor_px", "angle_deg", "disparity_px",
-              "size_mm"});
+              "size_mm", "fill"});
   for (const auto& e : rows)
     t.addRow({cell(e.frame), cell(e.detection), cell(e.cx), cell(e.cy), cell(e.major_px),
-              cell(e.minor_px), cell(e.angle_deg), cell(e.disparity_px), cell(e.size_mm)});
+              cell(e.minor_px), cell(e.angle_deg), cell(e.disparity_px), cell(e.size_mm),
+              cell(e.fill)});
   t.write(file);
 }
 

@@ -186,7 +186,7 @@ double DualMap::unknownVolumeInAttention() const {
         key = octomap::OcTreeKey(x, y, z);
         const Eigen::Vector3d center(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
                                      tree.keyToCoord(key[2]));
-        if (attention_.contains(center) && stateAt(tree, key) == VoxelState::Unknown) ++unknown;
+        if (attention_.contains(center) && tree.search(key) == nullptr) ++unknown;
       }
     }
   }

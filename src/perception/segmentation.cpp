@@ -5,6 +5,7 @@
 #include <fvp/perception/dbscan.hpp>
 #include <fvp/perception/palette.hpp>
 #include <fvp/perception/segmentation.hpp>
+#include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -49,10 +50,13 @@ int clusterColor(const std::vector<Pixel>& pixels, const cv::Mat& disparity,
   return next_id + clusters;
 }
 
-// Pixels of a colour region without an instance (no disparity, depth edge,
-// DBSCAN noise) take the instance of the nearest labelled pixel of the same
-// colour, nearest along paths inside the region (breadth-first growth).
-void growInstances(const cv::Mat& colors, cv::Mat& instances) {
+// Pixels of a colour region without an instance take the instance of the
+// nearest labelled pixel of the same colour, nearest along paths inside the
+// region (breadth-first growth), at most `max_steps` steps away, through
+// pixels where `passable` is non-zero (all pixels when it is empty).
+void growInstances(const cv::Mat& colors, const cv::Mat& passable, int max_steps,
+                   cv::Mat& instances) {
+  cv::Mat steps(instances.size(), CV_32SC1, cv::Scalar(0));
   std::deque<Pixel> queue;
   for (int v = 0; v < instances.rows; ++v)
     for (int u = 0; u < instances.cols; ++u)
@@ -62,30 +66,68 @@ void growInstances(const cv::Mat& colors, cv::Mat& instances) {
     const Pixel px = queue.front();
     queue.pop_front();
     const int id = instances.at<int>(px.v, px.u);
+    const int next_steps = steps.at<int>(px.v, px.u) + 1;
+    if (next_steps > max_steps) continue;
     const std::uint8_t color = colors.at<std::uint8_t>(px.v, px.u);
     for (const Pixel& step : kSteps) {
       const int u = px.u + step.u, v = px.v + step.v;
       if (u < 0 || v < 0 || u >= instances.cols || v >= instances.rows) continue;
       if (instances.at<int>(v, u) != kUnlabelled || colors.at<std::uint8_t>(v, u) != color)
         continue;
+      if (!passable.empty() && !passable.at<std::uint8_t>(v, u)) continue;
       instances.at<int>(v, u) = id;
+      steps.at<int>(v, u) = next_steps;
       queue.push_back({u, v});
     }
   }
 }
 
-// Colour regions that no clustered pixel reached: one instance per
-// 4-connected component. Returns the next free id.
+// The one instance that surrounds each 4-connected component of `components`
+// (labels 1..n-1): the only label its outside 4-neighbours carry. kUnlabelled
+// when they carry another label, none, or the component touches the border.
+std::vector<int> enclosingInstances(const cv::Mat& components, int n, const cv::Mat& instances) {
+  constexpr int kOpen = -2;  // no neighbour seen yet
+  std::vector<int> enclosing(n, kOpen);
+  const auto see = [&](int k, int label) {
+    int& e = enclosing[k];
+    if (e == kOpen) e = label;
+    else if (e != label) e = kUnlabelled;
+  };
+  constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+  for (int v = 0; v < components.rows; ++v)
+    for (int u = 0; u < components.cols; ++u) {
+      const int k = components.at<int>(v, u);
+      if (k == 0) continue;
+      for (const Pixel& step : kSteps) {
+        const int x = u + step.u, y = v + step.v;
+        if (x < 0 || y < 0 || x >= components.cols || y >= components.rows)
+          see(k, kUnlabelled);
+        else if (components.at<int>(y, x) != k)
+          see(k, instances.at<int>(y, x));
+      }
+    }
+  for (int& e : enclosing)
+    if (e == kOpen) e = kUnlabelled;
+  return enclosing;
+}
+
+// Colour pixels that growth did not reach: a component enclosed by one
+// instance (a hole without disparity) joins it; any other component is an
+// instance of its own (e.g. a fruitlet closer than the SGBM range, or one
+// behind a fruitlet of its colour with no disparity of its own). Returns the
+// next free id.
 int labelUnreached(const cv::Mat& colors, cv::Mat& instances, int next_id) {
   for (int c = 0; c < static_cast<int>(fruitletPalette().size()); ++c) {
     const cv::Mat unreached = (colors == c) & (instances == kUnlabelled);
     cv::Mat components;
     const int n = cv::connectedComponents(unreached, components, 4, CV_32S);
+    if (n <= 1) continue;
+    std::vector<int> id = enclosingInstances(components, n, instances);
+    for (int k = 1; k < n; ++k)
+      if (id[k] == kUnlabelled) id[k] = next_id++;
     for (int v = 0; v < instances.rows; ++v)
       for (int u = 0; u < instances.cols; ++u)
-        if (const int k = components.at<int>(v, u); k > 0)
-          instances.at<int>(v, u) = next_id + k - 1;
-    next_id += n - 1;
+        if (const int k = components.at<int>(v, u); k > 0) instances.at<int>(v, u) = id[k];
   }
   return next_id;
 }
@@ -152,7 +194,11 @@ cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const Ste
   int ids = 0;
   for (const auto& color_pixels : pixels)
     ids = clusterColor(color_pixels, disparity, camera, options, ids, instances);
-  growInstances(colors, instances);
+  // Depth-edge pixels and DBSCAN noise (which have disparity) join their
+  // instance whatever their distance; pixels without disparity only within
+  // max_growth_px.
+  growInstances(colors, disparity > 0, std::numeric_limits<int>::max(), instances);
+  growInstances(colors, cv::Mat(), options.max_growth_px, instances);
   ids = labelUnreached(colors, instances, ids);
   return relabel(instances, ids, options.min_mask_pixels);
 }

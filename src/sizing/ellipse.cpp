@@ -103,7 +103,8 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
       (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, labels.cols, labels.rows);
   const cv::Mat crop_labels = labels(roi), crop_disparity = disparity(roi);
 
-  if (pixelCount(crop_labels, detection) < std::max(options.min_pixels, 1)) return std::nullopt;
+  const int pixels = pixelCount(crop_labels, detection);
+  if (pixels < std::max(options.min_pixels, 1)) return std::nullopt;
   const double d = maskDisparity(crop_labels, crop_disparity, detection, options.disparity);
   if (d <= 0) return std::nullopt;
 
@@ -121,6 +122,7 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   row.detection = detection;
   row.disparity_px = d;
   row.size_mm = 1000.0 * baseline * row.minor_px / d;
+  row.fill = pixels / (M_PI / 4 * row.major_px * row.minor_px);
   return row;
 }
 

@@ -14,20 +14,25 @@ struct FruitletViews {
   std::vector<const EllipseRow*> sized;
 };
 
-const EllipseRow* chosenView(std::vector<const EllipseRow*> views, SizeAggregate aggregate) {
+const EllipseRow* chosenView(std::vector<const EllipseRow*> views,
+                             const FinalSizeOptions& options) {
+  const auto poor_fill = [&](const EllipseRow* e) { return e->fill < options.min_fill; };
+  if (!std::all_of(views.begin(), views.end(), poor_fill))
+    views.erase(std::remove_if(views.begin(), views.end(), poor_fill), views.end());
   // Sorted by size, then by (frame, detection) so that ties are deterministic.
   std::sort(views.begin(), views.end(), [](const EllipseRow* a, const EllipseRow* b) {
     if (a->size_mm != b->size_mm) return a->size_mm < b->size_mm;
     return std::make_pair(a->frame, a->detection) < std::make_pair(b->frame, b->detection);
   });
-  return aggregate == SizeAggregate::Largest ? views.back() : views[views.size() / 2];
+  return options.aggregate == SizeAggregate::Largest ? views.back() : views[views.size() / 2];
 }
 
 }  // namespace
 
 std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,
-                                const std::vector<EllipseRow>& ellipses, SizeAggregate aggregate) {
+                                const std::vector<EllipseRow>& ellipses,
+                                const FinalSizeOptions& options) {
   if (positions.size() != associations.size())
     throw Error("sizes: one position per association row expected");
   std::map<std::pair<int, int>, const EllipseRow*> ellipse_of;
@@ -47,7 +52,7 @@ std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
   std::vector<SizeRow> sizes;
   for (const auto& [fruitlet, views] : fruitlets) {
     if (views.sized.empty()) continue;
-    const EllipseRow* view = chosenView(views.sized, aggregate);
+    const EllipseRow* view = chosenView(views.sized, options);
     SizeRow row;
     row.fruitlet = fruitlet;
     row.size_mm = view->size_mm;

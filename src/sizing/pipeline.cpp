@@ -179,7 +179,7 @@ std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOpti
   }
   const std::vector<EllipseRow> ellipses =
       fitAssociatedEllipses(ws.capture(), associations, options.ellipse);
-  std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses, options.aggregate);
+  std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses, options.final_size);
   writeEllipses(ws.output("ellipses.csv"), ellipses);
   writeSizes(ws.output("sizes.csv"), sizes);
   return sizes;

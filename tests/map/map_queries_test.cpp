@@ -54,7 +54,8 @@ TEST(UnknownVolume, ShrinksByTheKnownVoxels) {
   DualMap map(region());
   RoiOcTree& tree = map.roiTree();
   const double before = map.unknownVolumeInAttention();
-  // 5 voxels inside: free, occupied, free, unknown-probability (still unknown), occupied.
+  // 5 voxels inside: free, occupied, free, unknown-probability (observed all
+  // the same), occupied.
   const float values[5] = {-1.0f, 2.0f, -0.5f, 0.1f, 0.9f};
   for (int i = 0; i < 5; ++i) {
     tree.setNodeValue(
@@ -63,7 +64,31 @@ TEST(UnknownVolume, ShrinksByTheKnownVoxels) {
   }
   // One outside the sphere does not count.
   tree.setNodeValue(tree.coordToKey(region().center.x() + 0.2, 0, 0), -1.0f);
-  EXPECT_NEAR(map.unknownVolumeInAttention(), before - 4 * std::pow(0.003, 3), 1e-15);
+  EXPECT_NEAR(map.unknownVolumeInAttention(), before - 5 * std::pow(0.003, 3), 1e-15);
+}
+
+TEST(UnknownVolume, ConflictingEvidenceDoesNotMakeAVoxelUnknownAgain) {
+  // A leaf swaying in the wind: hit once, then seen through twice. Its
+  // occupancy returns to the 0.4-0.6 band, yet it has been observed.
+  DualMap map(region());
+  const Eigen::Vector3d origin = region().center + Eigen::Vector3d(0, 0, 0.3);
+  const Eigen::Vector3d leaf = region().center, behind = region().center - Eigen::Vector3d(0, 0, 0.03);
+  const auto scan = [&](const Eigen::Vector3d& point) {
+    LabeledCloud cloud;
+    cloud.origin = origin;
+    cloud.points = {point};
+    cloud.roi = {0};
+    map.insert(cloud);
+    return map.unknownVolumeInAttention();
+  };
+  double previous = map.unknownVolumeInAttention();
+  for (const Eigen::Vector3d& point : {leaf, behind, behind}) {
+    const double now = scan(point);
+    EXPECT_LE(now, previous);
+    previous = now;
+  }
+  EXPECT_EQ(map.state(leaf), VoxelState::Unknown);  // hit + 2 misses: p = 0.51
+  EXPECT_LT(previous, 4.0 / 3.0 * M_PI * std::pow(0.05, 3));
 }
 
 TEST(MapFiles, WriteThenReadKeepsEveryVoxel) {

@@ -34,8 +34,9 @@ TEST(Segmentation, SplitsSameColourByDepthAndDropsSmallMasks) {
                                       {{230, 100}, 25, kRed, 0.40},
                                       {{250, 200}, 4, kYellow, 0.40}};
   test::SyntheticFrame frame = test::drawDiscs(camera, discs, kLeaf, 0.6);
-  // A hole without disparity inside the red disc still belongs to it.
-  frame.disparity(cv::Rect(225, 95, 6, 6)).setTo(0.0f);
+  // A hole without disparity inside the red disc, deeper than the growth
+  // reaches, still belongs to it.
+  frame.disparity(cv::Rect(222, 92, 16, 16)).setTo(0.0f);
 
   const cv::Mat labels = segmentFruitlets(frame.bgr, frame.disparity, camera);
   ASSERT_EQ(labels.type(), CV_16UC1);
@@ -47,7 +48,7 @@ TEST(Segmentation, SplitsSameColourByDepthAndDropsSmallMasks) {
   EXPECT_GT(bestIou(labels, frame.truth[1], &label_b), 0.97);
   EXPECT_GT(bestIou(labels, frame.truth[2], &label_c), 0.999);
   EXPECT_NE(label_a, label_b);
-  EXPECT_EQ(cv::countNonZero(labels(cv::Rect(225, 95, 6, 6))), 36);
+  EXPECT_EQ(cv::countNonZero(labels(cv::Rect(222, 92, 16, 16)) == label_c), 256);
   EXPECT_EQ(cv::countNonZero((labels > 0) & frame.truth[3]), 0);
 }
 
@@ -61,6 +62,24 @@ TEST(Segmentation, SameColourSameDepthIsOneInstance) {
   cv::minMaxLoc(labels, nullptr, &max_label);
   EXPECT_EQ(max_label, 1);
   EXPECT_EQ(cv::countNonZero(labels), cv::countNonZero(frame.truth[0] | frame.truth[1]));
+}
+
+TEST(Segmentation, AFruitletDoesNotAbsorbOneOfItsColourWithoutDisparity) {
+  const StereoCamera camera = test::smallCamera();
+  // B (drawn first) is partly hidden by A, and its visible part has no
+  // disparity (e.g. SGBM found no match there).
+  const std::vector<test::Disc> discs{{{125, 130}, 20, kPurple, 0.40},
+                                      {{100, 120}, 20, kPurple, 0.35}};
+  test::SyntheticFrame frame = test::drawDiscs(camera, discs, kLeaf, 0.6);
+  const cv::Mat& b = frame.truth[0];
+  const cv::Mat& a = frame.truth[1];
+  frame.disparity.setTo(0.0f, b);
+  const cv::Mat labels = segmentFruitlets(frame.bgr, frame.disparity, camera);
+  double max_label = 0;
+  cv::minMaxLoc(labels, nullptr, &max_label);
+  EXPECT_EQ(max_label, 2);
+  EXPECT_GT(bestIou(labels, a), 0.95);  // A grows max_growth_px into B
+  EXPECT_GT(bestIou(labels, b), 0.9);
 }
 
 TEST(Segmentation, RegionsWithoutDisparityBecomeComponents) {

@@ -37,7 +37,7 @@ TEST(FinalSizes, LargestOrMedianViewAndMeanPosition) {
   EXPECT_TRUE(largest[1].position.isApprox(Eigen::Vector3d(0.1, 0.001, 0)));
 
   const std::vector<SizeRow> median =
-      finalSizes(associations, positions, ellipses, SizeAggregate::Median);
+      finalSizes(associations, positions, ellipses, {SizeAggregate::Median});
   EXPECT_DOUBLE_EQ(median[0].size_mm, 9.8);  // of 9.0, 9.8, 10.5
   EXPECT_EQ(median[0].frame, 2);
   EXPECT_DOUBLE_EQ(median[1].size_mm, 12.0);  // upper median of two

@@ -18,6 +18,7 @@ class CsvTable {
 
   /// Appends a row; it must have one cell per header column.
   void addRow(std::vector<std::string> cells);
+  bool has(const std::string& name) const;
   /// Index of a column; fvp::Error naming `file_` when absent.
   std::size_t column(const std::string& name) const;
   /// Cell of row `row` in column `name`, parsed as a number; fvp::Error

@@ -33,6 +33,10 @@ struct EllipseRow {  // ellipses.csv
   double angle_deg = 0;
   double disparity_px = 0;
   double size_mm = 0;
+  /// Mask pixels / ellipse area: about 1 for a whole fruitlet, lower when the
+  /// mask holds more than one (two touching fruitlets of one colour, a stray
+  /// fragment). Optional column; 1 when absent.
+  double fill = 1;
 };
 
 struct SizeRow {  // sizes.csv: fruitlet,size_mm,views,frame,detection,x,y,z

@@ -102,8 +102,11 @@ class DualMap {
   void castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length,
                const std::function<bool(const RayVoxel&)>& visit) const;
 
-  /// Unknown volume (m^3) inside the Attention Region: leaf voxels of the ROI
-  /// octree whose centre is inside the sphere and whose class is unknown.
+  /// Unknown volume (m^3) inside the Attention Region: voxels of the ROI
+  /// octree whose centre is inside the sphere and that were never observed
+  /// (no node), the "unobserved voxels" of the paper's IG. A node whose
+  /// conflicting evidence (a leaf swaying in the wind: hit, miss, miss) puts it
+  /// back in the 0.4-0.6 band is still observed, so this volume never grows.
   double unknownVolumeInAttention() const;
 
   /// The coarse tree (dual mode), or nullptr in single modes.

@@ -29,6 +29,13 @@ struct SegmentationOptions {
   /// than the SGBM range) becomes one instance per 4-connected component.
   double discontinuity_abs = 0.004;
   double discontinuity_rel = 0.02;
+  /// How far (4-connected steps) an instance grows into pixels without
+  /// disparity: enough for slivers along its rim, not so far that a fruitlet
+  /// absorbs a touching one of its colour that has no disparity (unbounded
+  /// growth gave a 63 x 47 px mask around two overlapping yellow fruitlets,
+  /// sized 9 % over the front one). A hole it encloses joins it whatever its
+  /// size; what else stays unreached becomes instances of its own, as below.
+  int max_growth_px = 2;
 };
 
 /// Per-pixel palette index (0..5) of a BGR image, 255 where no palette colour

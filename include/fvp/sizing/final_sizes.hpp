@@ -12,6 +12,19 @@ enum class SizeAggregate {
   Median,   // the upper median view
 };
 
+struct FinalSizeOptions {
+  SizeAggregate aggregate = SizeAggregate::Largest;
+  /// Views whose mask fills less than this share of its ellipse (EllipseRow::
+  /// fill) do not set the size while the fruitlet has a view that does. The
+  /// largest-view rule trusts the least occluded view, but a mask that also
+  /// holds a touching fruitlet of the same colour, or a stray fragment, gives
+  /// an ellipse around both: over 53 views of one simulated fruitlet the
+  /// largest such view was 24 % oversize while every view with fill >= 0.9
+  /// was within 3 %. A whole or partly occluded fruitlet fills 0.93-1.02 of
+  /// its ellipse. 0 turns the gate off.
+  double min_fill = 0.9;
+};
+
 /// One row per fruitlet of `associations` that has at least one sized view
 /// (an ellipse row with the same frame and detection), ascending by fruitlet:
 /// the aggregated size, the number of sized views, the view that set the size,
@@ -20,6 +33,6 @@ enum class SizeAggregate {
 std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,
                                 const std::vector<EllipseRow>& ellipses,
-                                SizeAggregate aggregate = SizeAggregate::Largest);
+                                const FinalSizeOptions& options = {});
 
 }  // namespace fvp

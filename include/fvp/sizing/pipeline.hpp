@@ -24,7 +24,7 @@ struct SizingOptions {
   RegistrationOptions registration;
   AssociationOptions association;
   EllipseOptions ellipse;
-  SizeAggregate aggregate = SizeAggregate::Largest;
+  FinalSizeOptions final_size;
 };
 
 /// A capture folder and where its sizing tables go: outputs are written to
