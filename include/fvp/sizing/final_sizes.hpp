@@ -18,10 +18,10 @@ struct FinalSizeOptions {
   /// fill) do not set the size while the fruitlet has a view that does. The
   /// largest-view rule trusts the least occluded view, but a mask that also
   /// holds a touching fruitlet of the same colour, or a stray fragment, gives
-  /// an ellipse around both: over 53 views of one simulated fruitlet the
-  /// largest such view was 24 % oversize while every view with fill >= 0.9
-  /// was within 3 %. A whole or partly occluded fruitlet fills 0.93-1.02 of
-  /// its ellipse. 0 turns the gate off.
+  /// an ellipse around both. Over 53 views of one simulated 8.3 mm fruitlet
+  /// the largest view was 24 % oversize (fill 0.57), the largest with fill
+  /// >= 0.9 0.2 % over; a whole fruitlet's mask fills 0.98-1.02 of its
+  /// ellipse, and the merged masks of that run 0.57-0.85. 0 turns the gate off.
   double min_fill = 0.9;
 };
 
