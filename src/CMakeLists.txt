@@ -16,13 +16,14 @@ fvp_add_module(robot
   PUBLIC fvp::core octomap
   PRIVATE urdfdom::urdfdom_model fcl ompl::ompl yaml-cpp Threads::Threads
   FIND octomap)
-fvp_add_module(sizing
-  PUBLIC fvp::io
-  PRIVATE Ceres::ceres Boost::graph opencv_imgproc yaml-cpp
-  FIND OpenCV)
 fvp_add_module(perception
   PUBLIC fvp::io opencv_imgproc opencv_calib3d
   PRIVATE apriltag::apriltag yaml-cpp
+  FIND OpenCV)
+# Sizing lifts its centroids with perception's (one definition for both).
+fvp_add_module(sizing
+  PUBLIC fvp::io fvp::perception
+  PRIVATE Ceres::ceres Boost::graph opencv_imgproc yaml-cpp
   FIND OpenCV)
 fvp_add_module(sim
   PUBLIC fvp::io

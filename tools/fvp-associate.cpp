@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
         .flag("no-attention", "keep centroid points outside attention.yaml's region");
     args.parse(argc, argv);
     fvp::SizingOptions options;
-    options.use_attention = !args.has("no-attention");
+    options.centroids.use_attention = !args.has("no-attention");
     options.association.tau = args.number("tau");
     options.association.min_cluster = static_cast<int>(args.integer("min-views"));
     const std::optional<std::filesystem::path> out =

@@ -30,6 +30,7 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
   if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs"));
   options.seed = static_cast<std::uint64_t>(args.integer("seed"));
   options.compute_time = args.get("compute-time");
+  options.keep_frames = args.has("keep-frames");
   if (options.trials < 1 || options.jobs < 1 || !(options.budget_s > 0))
     throw fvp::cli::UsageError("--trials, --jobs and --budget must be positive");
   return options;
@@ -83,7 +84,8 @@ int main(int argc, char** argv) {
         "per job at a time, each in its own process (log: <trial>/trial.log). Resumable: a\n"
         "trial whose metrics.json exists is skipped, an interrupted one is redone. Writes\n"
         "RESULTS/table.md (Table I layout, the paper's figures beside ours), table.csv,\n"
-        "trials.csv, plots/<method>.svg and trials/<method>/<scene>/ capture folders.\n"
+        "trials.csv, plots/<method>.svg and trials/<method>/<scene>/ capture folders\n"
+        "(their images, disparities and masks are dropped unless --keep-frames).\n"
         "presets: paper = 3 topologies x 16 trials, 120 s; quick = 3 topologies x 1 trial.");
     args.option("preset", "quick", "paper | quick")
         .option("out", "", "results folder (also -o)")
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
         .option("jobs", "", "trials run at once (default 2)")
         .option("seed", "2023", "base seed of the scenes")
         .option("compute-time", "measured", "measured | fixed planner compute charging")
+        .flag("keep-frames", "keep each trial's images, disparities and masks (~0.5 GB a trial)")
         .flag("tabulate", "only re-tabulate the finished trials")
         // One trial in this process (used by the harness for its child processes).
         .option("run-trial", "", "internal: run one trial into this folder")

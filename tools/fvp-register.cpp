@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
         .flag("redo", "recompute centroids.csv even when it exists");
     args.parse(argc, argv);
     fvp::SizingOptions options;
-    options.use_attention = !args.has("no-attention");
+    options.centroids.use_attention = !args.has("no-attention");
     options.registration.bound = args.number("bound");
     options.registration.scale = args.number("scale");
     options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));

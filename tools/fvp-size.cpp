@@ -10,7 +10,7 @@ namespace {
 
 fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   fvp::SizingOptions options;
-  options.use_attention = !args.has("no-attention");
+  options.centroids.use_attention = !args.has("no-attention");
   options.registration.bound = args.number("bound");
   options.registration.scale = args.number("scale");
   options.association.tau = args.number("tau");

@@ -2,6 +2,7 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/progress.hpp>
+#include <fvp/core/yaml.hpp>
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/csv.hpp>
@@ -17,6 +18,19 @@ namespace fs = std::filesystem;
 namespace {
 
 bool finished(const fs::path& folder) { return fs::exists(folder / "metrics.json"); }
+
+// The rasters of a finished trial: everything else (tables, poses, maps,
+// logs) is small and stays.
+void dropFrames(const fs::path& folder) {
+  for (const char* stream : {"images", "disparities", "masks"}) fs::remove_all(folder / stream);
+}
+
+// Views a trial took: session.yaml's count (fvp-run), else its poses.
+int viewsOf(const fs::path& folder) {
+  if (fs::exists(folder / "session.yaml"))
+    return required<int>(loadYamlFile(folder / "session.yaml"), "views", folder / "session.yaml");
+  return static_cast<int>(CaptureFolder::open(folder).frames(Stream::Pose).size());
+}
 
 void writeTrialsCsv(const fs::path& file, const std::vector<TrialResult>& trials) {
   CsvTable table({"method", "topology", "foliage", "trial", "scene_seed", "views", "gt", "matched",
@@ -40,7 +54,7 @@ TrialResult readTrialResult(const Trial& trial, const fs::path& folder) {
   result.evaluation =
       evaluateSizes(readSizes(folder / "sizes.csv"), readGroundTruth(folder / "ground_truth.yaml"));
   result.metrics = metricsOf(result.evaluation);
-  result.views = static_cast<int>(CaptureFolder::open(folder).frames(Stream::Pose).size());
+  result.views = viewsOf(folder);
   return result;
 }
 
@@ -86,6 +100,7 @@ ExperimentReport runExperiment(const ExperimentOptions& options, const fs::path&
         fs::create_directories(folder);
         runner(trial, folder, options);
         if (!finished(folder)) throw Error(folder, "trial wrote no metrics.json");
+        if (!options.keep_frames) dropFrames(folder);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(failures_mutex);
         failures.push_back(note + ": " + e.what());

@@ -31,18 +31,34 @@ std::filesystem::path Trial::folder(const std::filesystem::path& results) const 
   return results / "trials" / method / sceneName();
 }
 
+namespace {
+
+// A topology's place in the paper's list (spindle, central-leader, bi-axis),
+// whatever subset a run asks for; unknown names come after them.
+std::uint64_t topologyNumber(const std::string& topology) {
+  static const std::vector<std::string> kPaper = ExperimentOptions{}.topologies;
+  for (std::size_t i = 0; i < kPaper.size(); ++i)
+    if (kPaper[i] == topology) return i;
+  throw Error("unknown topology '" + topology + "' (use spindle, central-leader or bi-axis)");
+}
+
+}  // namespace
+
 std::vector<Trial> planTrials(const ExperimentOptions& options) {
   static const char* const kFoliage[] = {"low", "medium", "high"};
   const Rng base(options.seed);
   std::vector<Trial> trials;
   for (int index = 0; index < options.trials; ++index) {
-    for (std::size_t t = 0; t < options.topologies.size(); ++t) {
-      // A scene's seed depends on its topology and index only, so adding
-      // trials or methods never changes the scenes already run.
+    for (const std::string& topology : options.topologies) {
+      // A scene depends on its topology and index only, so adding trials,
+      // methods or topologies never changes the scenes already run. Foliage
+      // cycles with both, so that even one trial per topology sees all three.
+      const std::uint64_t t = topologyNumber(topology);
       Rng scene_rng = base.fork(t * 1000 + static_cast<std::uint64_t>(index));
       const std::uint64_t seed = scene_rng.next() >> 1;
+      const char* foliage = kFoliage[(static_cast<std::uint64_t>(index) + t) % 3];
       for (const std::string& method : options.methods)
-        trials.push_back({method, options.topologies[t], kFoliage[index % 3], index, seed});
+        trials.push_back({method, topology, foliage, index, seed});
     }
   }
   return trials;

@@ -49,8 +49,13 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
                                                   const std::optional<AttentionRegion>& attention,
                                                   const CentroidOptions& options) {
   if (disparity.type() != CV_32FC1) throw Error("centroids: disparity must be CV_32FC1");
+  if (mask.type() == CV_8UC1) {
+    cv::Mat wide;
+    mask.convertTo(wide, CV_16U);
+    return detectionCentroids(disparity, wide, camera_pose, camera, attention, options);
+  }
   if (mask.type() != CV_16UC1 || mask.size() != disparity.size())
-    throw Error("centroids: mask must be CV_16UC1 of the disparity's size");
+    throw Error("centroids: mask must be CV_16UC1 or CV_8UC1 of the disparity's size");
   std::map<int, int> pixels;
   for (int v = 0; v < mask.rows; ++v) {
     const std::uint16_t* labels = mask.ptr<std::uint16_t>(v);
@@ -83,7 +88,7 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
 std::vector<CentroidRow> captureCentroids(const CaptureFolder& capture,
                                           const CentroidOptions& options) {
   std::optional<AttentionRegion> attention;
-  if (capture.hasAttention()) attention = capture.attention();
+  if (options.use_attention && capture.hasAttention()) attention = capture.attention();
   std::vector<CentroidRow> rows;
   for (const FrameId id : capture.frames(Stream::Mask)) {
     if (!capture.has(Stream::Disparity, id) || !capture.has(Stream::Pose, id)) continue;

@@ -1,7 +1,14 @@
+#include <ctime>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/budget.hpp>
 
 namespace fvp {
+
+double CpuStopwatch::now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 const char* phaseName(Phase phase) {
   switch (phase) {

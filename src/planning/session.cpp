@@ -164,7 +164,7 @@ void Session::integrate(const SimFrame& frame, StepRecord& record) {
   const FrameCloud cloud =
       cloudFromFrame(frame.disparity, frame.mask, frame.pose, cfg_.camera, cloud_options);
   const double cloud_wall_s = cloud_time.seconds();
-  const Stopwatch update;
+  const CpuStopwatch update;
   map_->insert(LabeledCloud{cloud.points, cloud.roi, cloud.origin});
   refreshEnvironment();
   last_map_update_s_ = budget_.cost(Phase::MapUpdate, update.seconds());
@@ -272,7 +272,7 @@ bool Session::step() {
       ++attempts;
       PlanOptions options = cfg_.motion;
       options.seed = nextMotionSeed();
-      const Stopwatch planning;
+      const CpuStopwatch planning;
       PlanResult attempt = robot_->motion->planToPose(robot_->q, candidate->pose, options);
       record.motion_s += budget_.charge(Phase::Motion, planning.seconds());
       if (attempt.ok()) {

@@ -71,12 +71,12 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
                                         const Pose& current, const WorkspaceTree* workspace,
                                         unsigned threads, bool fallback) {
   ProposalRound round;
-  const Stopwatch sampling;
+  const CpuStopwatch sampling;
   round.candidates = sample(map, round, fallback);
   round.sampled = round.candidates.size();
   if (workspace) keepInWorkspace(round.candidates, *workspace);
   round.sampling_seconds = sampling.seconds();
-  const Stopwatch gain;
+  const CpuStopwatch gain;
   score(map, camera, current, threads, round.candidates);
   round.gain_seconds = gain.seconds();
   return round;

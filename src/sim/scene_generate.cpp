@@ -18,6 +18,14 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 const Vector3d kUp = Vector3d::UnitZ();
+// Other clusters' fruitlets keep this far from the target cluster's centre:
+// the Attention Region's smallest radius (5 cm) plus its 1 cm margin plus the
+// largest fruitlet semi-axis (8.4 mm), so that a sphere holding the target
+// alone exists.
+constexpr double kTargetClearance = 0.0685;
+// Frontal views (frontalView) the tag is kept in sight of: from the nearest
+// to the farthest initial distance of a session.
+constexpr double kFrontalDistances[] = {0.35, 0.42, 0.52};
 
 // A branch as a polyline with radii, kept while growing the tree.
 struct Branch {
@@ -367,6 +375,10 @@ class TreeBuilder {
 
   bool fruitletFits(const Fruitlet& f, const std::vector<Fruitlet>& others) const {
     const double r = f.radii.maxCoeff();
+    if (!scene_.clusters.empty() &&
+        (f.center - scene_.clusters[scene_.target_cluster].center(scene_.fruitlets)).norm() <
+            kTargetClearance)
+      return false;
     for (const Fruitlet& o : others)
       if ((o.center - f.center).norm() < r + o.radii.maxCoeff() + 0.0008) return false;
     for (const Fruitlet& o : scene_.fruitlets)
@@ -561,6 +573,15 @@ class TreeBuilder {
     }
     scene_.tag.pose = pose;
     tag_placed_ = true;
+    // No leaf between the tag and the frontal views, so the first image finds
+    // it (a grower hangs the tag where the robot will see it).
+    for (double distance : kFrontalDistances) {
+      Tube tube;
+      tube.a = pose.translation();
+      tube.b = c - distance * Vector3d::UnitY();
+      tube.radius = std::sqrt(2.0) * half + 0.005;
+      clear_tubes_.push_back(tube);
+    }
     Segment string;
     string.a = scene_.tag.pose * Vector3d(0, half, -0.0005);
     string.b = string.a + Vector3d(0, 0, 0.12);

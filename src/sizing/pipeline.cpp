@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
-#include <fvp/sizing/centroids.hpp>
 #include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
 #include <map>
@@ -94,19 +93,6 @@ std::string describeMetrics(const Metrics& m) {
          std::to_string(m.spurious) + ")";
 }
 
-std::vector<CentroidRow> computeCentroids(const CaptureFolder& capture, bool use_attention) {
-  std::optional<AttentionRegion> attention;
-  if (use_attention && capture.hasAttention()) attention = capture.attention();
-  std::vector<CentroidRow> rows;
-  for (FrameId frame : capture.frames(Stream::Mask)) {
-    if (!capture.has(Stream::Disparity, frame) || !capture.has(Stream::Pose, frame)) continue;
-    for (const MaskCentroid& c : maskCentroids(capture.disparity(frame), capture.mask(frame),
-                                               capture.camera(), capture.pose(frame), attention))
-      rows.push_back({frame, c.detection, c.position, c.points});
-  }
-  return rows;
-}
-
 std::vector<RegistrationFrame> registrationFrames(const CaptureFolder& capture,
                                                   const std::vector<CentroidRow>& centroids) {
   std::map<int, RegistrationFrame> frames;
@@ -136,7 +122,7 @@ std::vector<Eigen::Vector3d> registeredPositions(const CaptureFolder& capture,
 
 std::vector<CentroidRow> writeCentroidsStep(const SizingWorkspace& ws,
                                             const SizingOptions& options) {
-  std::vector<CentroidRow> rows = computeCentroids(ws.capture(), options.use_attention);
+  std::vector<CentroidRow> rows = captureCentroids(ws.capture(), options.centroids);
   writeCentroids(ws.output("centroids.csv"), rows);
   return rows;
 }

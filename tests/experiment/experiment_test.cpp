@@ -45,11 +45,30 @@ TEST(TrialPlan, MoreTrialsKeepTheScenesAlreadyPlanned) {
   EXPECT_THROW(preset("nope"), Error);
 }
 
+TEST(TrialPlan, ATopologySubsetKeepsItsScenesAndQuickSeesEveryFoliage) {
+  ExperimentOptions all = preset("quick"), one = preset("quick");
+  one.topologies = {"bi-axis"};
+  const auto a = planTrials(all), b = planTrials(one);
+  std::set<std::string> foliage;
+  for (const Trial& t : a) foliage.insert(t.foliage);
+  EXPECT_EQ(foliage, (std::set<std::string>{"low", "medium", "high"}));
+  for (const Trial& u : b) {
+    bool found = false;
+    for (const Trial& t : a)
+      found |= t.method == u.method && t.sceneName() == u.sceneName() &&
+               t.scene_seed == u.scene_seed && t.foliage == u.foliage;
+    EXPECT_TRUE(found) << u.method << " " << u.sceneName();
+  }
+  one.topologies = {"weeping"};
+  EXPECT_THROW(planTrials(one), Error);
+}
+
 // A runner whose sizes are the truth plus a known error: +1 mm on every
 // fruitlet for "good", +2 mm for "bad", and "bad" misses the last fruitlet.
 void fakeRun(const Trial& trial, const fs::path& folder, const ExperimentOptions&) {
   CaptureFolder capture = CaptureFolder::create(folder, StereoCamera::fieldDefault());
   capture.writePose(0, Pose::Identity());
+  capture.writeLeftImage(0, cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 0)));
   GroundTruth truth;
   std::vector<SizeRow> sizes;
   for (int i = 0; i < 4; ++i) {
@@ -89,6 +108,21 @@ TEST(Experiment, PoolsPerMethodAndWritesTheTables) {
   EXPECT_EQ(CsvTable::read(results / "trials.csv").size(), 6u);
   EXPECT_TRUE(fs::exists(results / "plots" / "good.svg"));
   EXPECT_NE(readText(results / "table.md").find("| MAE (mm) |"), std::string::npos);
+  // Finished trials drop their frames (not --keep-frames) and keep the rest.
+  const fs::path trial = planTrials(options)[0].folder(results);
+  EXPECT_FALSE(fs::exists(trial / "images"));
+  EXPECT_TRUE(fs::exists(trial / "poses"));
+  EXPECT_TRUE(fs::exists(trial / "sizes.csv"));
+}
+
+TEST(Experiment, KeepFramesKeepsTheImages) {
+  const fs::path results = scratch("keep");
+  ExperimentOptions options = preset("quick");
+  options.methods = {"good"};
+  options.topologies = {"spindle"};
+  options.keep_frames = true;
+  runExperiment(options, results, fakeRun);
+  EXPECT_TRUE(fs::exists(planTrials(options)[0].folder(results) / "images" / "left" / "000000.png"));
 }
 
 TEST(Experiment, ResumesSkippingFinishedAndRedoingInterruptedTrials) {

@@ -63,6 +63,12 @@ TEST(SimScene, EveryTopologyAndFoliageMeetsTheSceneRequirements) {
         if (c.id != target.id && d >= 0.05 && d <= 0.30) ++neighbours;
       }
       EXPECT_GE(neighbours, 1);
+      // Other clusters keep out of the smallest Attention Region (5 cm) plus
+      // its 1 cm margin plus their radius, so a sphere can hold the target alone.
+      for (const Fruitlet& fr : scene.fruitlets)
+        if (fr.cluster != target.id) {
+          EXPECT_GE((fr.center - centre).norm(), 0.06 + fr.radii.maxCoeff());
+        }
       // Fruitlets never overlap.
       for (const Fruitlet& a : scene.fruitlets)
         for (const Fruitlet& b : scene.fruitlets)

@@ -22,6 +22,10 @@ struct ExperimentOptions {
   int jobs = 2;                           // trials run at once
   std::uint64_t seed = 2023;              // base seed: scene seeds derive from it
   std::string compute_time = "measured";  // how planner compute is charged
+  /// Keep each finished trial's images, disparities and masks (about 0.5 GB
+  /// per FVP trial; the paper preset would need well over 100 GB). Without
+  /// it a finished trial keeps its tables, poses, maps and logs.
+  bool keep_frames = false;
 };
 
 /// "paper": 3 topologies x 16 trials, 120 s (Table I). "quick": 3 topologies x
@@ -31,7 +35,7 @@ ExperimentOptions preset(const std::string& name);
 struct Trial {
   std::string method;
   std::string topology;
-  std::string foliage;  // the paper's trees differ in foliage: it cycles with the trial
+  std::string foliage;  // low, medium, high: cycles with trial index and topology
   int index = 0;        // trial within its topology
   std::uint64_t scene_seed = 0;
 
@@ -42,7 +46,8 @@ struct Trial {
 };
 
 /// Every (scene, method) pair, scenes outermost so that an interrupted run has
-/// compared all methods on the scenes it finished.
+/// compared all methods on the scenes it finished. fvp::Error on a topology
+/// other than spindle, central-leader and bi-axis.
 std::vector<Trial> planTrials(const ExperimentOptions& options);
 
 }  // namespace fvp::experiment

@@ -1,6 +1,8 @@
 #pragma once
-// Fruitlet centroids: the mean of a detection's valid 3D points (world
-// frame), keeping only points inside the Attention Region when one is given.
+// Fruitlet centroids (DESIGN.md section 3 "Centroids"): the mean of a
+// detection's valid 3D points (world frame), keeping only points inside the
+// Attention Region when one is given. Both the target-cluster extraction and
+// sizing (centroids.csv) use these.
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
@@ -16,6 +18,9 @@ namespace fvp {
 class CaptureFolder;
 
 struct CentroidOptions {
+  /// captureCentroids: keep only points inside attention.yaml's region (when
+  /// the folder has one).
+  bool use_attention = true;
   /// Depth-edge points are left out (see CloudOptions): their depth is a
   /// stereo blend of the fruitlet and what lies behind it.
   double discontinuity_abs = 0.004;
@@ -37,14 +42,17 @@ struct DetectionCentroid {
   int points = 0;                                      // 3D points averaged
 };
 
-/// One centroid per mask label with enough valid points, ascending label.
+/// One centroid per label of `mask` (CV_16UC1 or CV_8UC1, 0 = background)
+/// with enough valid points, ascending label. A pixel is valid when its
+/// disparity (CV_32FC1, same size) is finite and > 0. fvp::Error when the
+/// image types or sizes disagree.
 std::vector<DetectionCentroid> detectionCentroids(
     const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
     const StereoCamera& camera, const std::optional<AttentionRegion>& attention = std::nullopt,
     const CentroidOptions& options = {});
 
 /// The rows of centroids.csv for every frame of a capture folder with a mask,
-/// a disparity and a pose, using the folder's attention.yaml when present.
+/// a disparity and a pose (frame, detection ascending).
 std::vector<CentroidRow> captureCentroids(const CaptureFolder& capture,
                                           const CentroidOptions& options = {});
 

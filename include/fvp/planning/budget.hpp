@@ -4,8 +4,11 @@
 // the simulated trajectory durations, plus a fixed latency per capture.
 // Rendering and the simulated camera pipeline are not charged.
 //
-// With ComputeTime::Fixed every compute phase charges a constant instead of
-// the wall time it took, so that the same seed gives the same run (tests).
+// Compute is measured as the process's CPU time (CpuStopwatch), not wall
+// time: a session then costs the same whether it runs alone or beside other
+// trials and builds, and equals the wall time of a one-core machine.
+// With ComputeTime::Fixed every compute phase charges a constant instead, so
+// that the same seed gives the same run (tests).
 
 #include <array>
 #include <chrono>
@@ -37,7 +40,7 @@ class Budget {
  public:
   Budget(double total_seconds, ComputeTime mode, const FixedCosts& fixed = {});
 
-  /// Charges one occurrence of `phase` that took `measured_seconds` of wall
+  /// Charges one occurrence of `phase` that took `measured_seconds` of CPU
   /// time (or, for Trajectory and Capture, lasts that long) and returns the
   /// seconds charged.
   double charge(Phase phase, double measured_seconds);
@@ -60,7 +63,7 @@ class Budget {
   std::array<double, kPhaseCount> per_phase_{};
 };
 
-/// Wall time of one call, seconds (steady clock).
+/// Wall time since construction, seconds (steady clock).
 class Stopwatch {
  public:
   Stopwatch() : start_(std::chrono::steady_clock::now()) {}
@@ -70,6 +73,17 @@ class Stopwatch {
 
  private:
   std::chrono::steady_clock::time_point start_;
+};
+
+/// CPU time of the whole process (all its threads) since construction, seconds.
+class CpuStopwatch {
+ public:
+  CpuStopwatch() : start_(now()) {}
+  double seconds() const { return now() - start_; }
+
+ private:
+  static double now();
+  double start_;
 };
 
 }  // namespace fvp

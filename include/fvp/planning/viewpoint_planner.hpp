@@ -29,8 +29,8 @@ struct ProposalRound {
   std::size_t targets = 0;            // ROI frontier targets found (ROI samplers)
   bool fallback = false;              // sampled around the Attention Region: no frontier
   bool exhausted = false;             // EDS: every viewpoint of its sphere has been tried
-  double sampling_seconds = 0;        // wall time: frontiers, sampling, workspace filter
-  double gain_seconds = 0;            // wall time: IG and utility
+  double sampling_seconds = 0;        // CPU time: frontiers, sampling, workspace filter
+  double gain_seconds = 0;            // CPU time: IG and utility
 };
 
 class ViewpointPlanner {

@@ -12,6 +12,7 @@
 #include <fvp/sizing/ellipse.hpp>
 #include <fvp/sizing/final_sizes.hpp>
 #include <fvp/sizing/metrics.hpp>
+#include <fvp/perception/centroids.hpp>
 #include <fvp/sizing/registration.hpp>
 #include <optional>
 #include <string>
@@ -20,7 +21,7 @@
 namespace fvp {
 
 struct SizingOptions {
-  bool use_attention = true;  // keep only points in attention.yaml's region (when present)
+  CentroidOptions centroids;
   RegistrationOptions registration;
   AssociationOptions association;
   EllipseOptions ellipse;
@@ -56,10 +57,6 @@ std::optional<std::filesystem::path> outputFolderFor(
 
 /// One line summarising metrics: "MP 95.8%  MAE 0.613 mm  MAPE 6.17%  R2 0.907 (...)".
 std::string describeMetrics(const Metrics& metrics);
-
-/// Centroids of every detection of every frame that has a mask, a disparity
-/// and a pose (frame, detection ascending).
-std::vector<CentroidRow> computeCentroids(const CaptureFolder& capture, bool use_attention);
 
 /// The registration problem of a set of centroids: one frame per pose-bearing
 /// frame of the capture that has a centroid, ascending.

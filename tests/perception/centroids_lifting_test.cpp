@@ -1,14 +1,16 @@
+// Centroid lifting against hand-computed means: world pose, invalid
+// pixels, 8-bit masks, the Attention Region and bad images.
 #include <gtest/gtest.h>
 
 #include <fvp/core/error.hpp>
-#include <fvp/sizing/centroids.hpp>
+#include <fvp/perception/centroids.hpp>
 
 namespace fvp {
 namespace {
 
 // A fronto-parallel square patch at depth z: its centroid is the unprojected
 // centre of the patch's pixels, moved by the pose.
-TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
+TEST(CentroidLifting, MeanOfValidPointsInTheWorldFrame) {
   const StereoCamera camera(500, 500, 50, 40, 100, 80, 0.06);
   const double depth = 0.4;
   cv::Mat labels = cv::Mat::zeros(80, 100, CV_16UC1);
@@ -22,7 +24,7 @@ TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
   Pose pose = Pose::Identity();
   pose.translate(Eigen::Vector3d(1, 2, 3));
   pose.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
-  const auto centroids = maskCentroids(disparity, labels, camera, pose);
+  const auto centroids = detectionCentroids(disparity, labels, pose, camera);
   ASSERT_EQ(centroids.size(), 1u);
   EXPECT_EQ(centroids[0].detection, 1);
   EXPECT_EQ(centroids[0].points, 54);
@@ -32,7 +34,7 @@ TEST(Centroids, MeanOfValidPointsInTheWorldFrame) {
   EXPECT_LT((centroids[0].position - expected).norm(), 1e-9);
 }
 
-TEST(Centroids, AttentionRegionKeepsOnlyInsidePoints) {
+TEST(CentroidLifting, AttentionRegionKeepsOnlyInsidePoints) {
   const StereoCamera camera(500, 500, 50, 40, 100, 80, 0.06);
   cv::Mat labels = cv::Mat::zeros(80, 100, CV_8UC1);
   cv::Mat disparity(80, 100, CV_32FC1, cv::Scalar(camera.disparityFromDepth(0.5)));
@@ -40,22 +42,25 @@ TEST(Centroids, AttentionRegionKeepsOnlyInsidePoints) {
   AttentionRegion region;
   region.center = {0.02, 0, 0.5};
   region.radius = 0.0101;
-  const auto centroids = maskCentroids(disparity, labels, camera, Pose::Identity(), region);
+  const auto centroids = detectionCentroids(disparity, labels, Pose::Identity(), camera, region);
   ASSERT_EQ(centroids.size(), 1u);
   // x = (col - 50) * 0.5 / 500 in [0.0099, 0.0301]: columns 60..80 (21 pixels).
   EXPECT_EQ(centroids[0].points, 21);
   EXPECT_NEAR(centroids[0].position.x(), 0.02, 1e-12);
   region.center = {1, 1, 1};
-  EXPECT_TRUE(maskCentroids(disparity, labels, camera, Pose::Identity(), region).empty());
+  EXPECT_TRUE(detectionCentroids(disparity, labels, Pose::Identity(), camera, region).empty());
 }
 
-TEST(Centroids, RejectsMismatchedImages) {
+TEST(CentroidLifting, RejectsMismatchedImages) {
   const StereoCamera camera = StereoCamera::fieldDefault();
-  EXPECT_THROW(maskCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_16UC1), camera,
-                             Pose::Identity()),
+  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_16UC1),
+                                  Pose::Identity(), camera),
                Error);
-  EXPECT_THROW(maskCentroids(cv::Mat::zeros(4, 4, CV_64FC1), cv::Mat::zeros(4, 4, CV_16UC1), camera,
-                             Pose::Identity()),
+  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_64FC1), cv::Mat::zeros(4, 4, CV_16UC1),
+                                  Pose::Identity(), camera),
+               Error);
+  EXPECT_THROW(detectionCentroids(cv::Mat::zeros(4, 4, CV_32FC1), cv::Mat::zeros(5, 4, CV_8UC1),
+                                  Pose::Identity(), camera),
                Error);
 }
 
