@@ -214,7 +214,7 @@ double fractionAtMost(const std::vector<double>& values, double limit) {
 }
 
 struct Totals {
-  std::vector<double> iou, iou_near, disparity_error, centroid_error_mm;
+  std::vector<double> iou, iou_in_range, iou_near, disparity_error, centroid_error_mm;
   long fruitlet_pixels = 0, valid_fruitlet_pixels = 0;
   int scenes = 0, target_correct = 0, sphere_correct = 0, out_of_range = 0;
   std::ostringstream log;
@@ -280,6 +280,7 @@ void evaluateFrame(const CaptureFolder& capture, FrameId id, const TrueScene& sc
       ++totals.out_of_range;
       continue;
     }
+    totals.iou_in_range.push_back(iou);
     // True centroid: the visible surface points at their exact depth.
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
@@ -374,8 +375,10 @@ TEST(SimEvaluation, PerceptionAgainstTruth) {
           << "\nsegmentation: mean IoU " << mean(totals.iou) << " over " << totals.iou.size()
           << " fruitlets >= 80% visible (min "
           << (totals.iou.empty() ? 0 : *std::min_element(totals.iou.begin(), totals.iou.end()))
-          << "); within 0.6 m (the map's range): " << mean(totals.iou_near) << " over "
-          << totals.iou_near.size() << "\ndisparity: median |error| "
+          << "); within the SGBM depth range: " << mean(totals.iou_in_range) << " over "
+          << totals.iou_in_range.size() << "; within 0.6 m (the map's range): "
+          << mean(totals.iou_near) << " over " << totals.iou_near.size()
+          << "\ndisparity: median |error| "
           << median(totals.disparity_error) << " px, mean " << mean(totals.disparity_error)
           << " px, on " << totals.valid_fruitlet_pixels << " of " << totals.fruitlet_pixels
           << " in-range true fruitlet pixels with an estimate\ncentroids: median error "
