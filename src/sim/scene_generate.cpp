@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/sim/scene.hpp>
@@ -541,7 +542,7 @@ class TreeBuilder {
     const Vector3d c = target.center(scene_.fruitlets);
     scene_.tag.id = static_cast<int>(rng_.integer(0, 20));
     const double half = 0.5 * 1.25 * scene_.tag.size_m;
-    double best = -1;
+    double best = -std::numeric_limits<double>::infinity();
     Pose best_pose = Pose::Identity();
     for (int attempt = 0; attempt < 40; ++attempt) {
       const double side = attempt % 2 ? 1.0 : -1.0;
@@ -556,12 +557,14 @@ class TreeBuilder {
       Pose pose = Pose::Identity();
       pose.linear() = R;
       pose.translation() = centre;
-      const double clearance = tagClearance(pose, half);
+      // Poses that do not mark the target rank below every one that does.
+      const bool marks = marksTarget(centre);
+      const double clearance = tagClearance(pose, half) - (marks ? 0.0 : 1.0);
       if (clearance > best) {
         best = clearance;
         best_pose = pose;
       }
-      if (clearance > 0.01) break;
+      if (marks && clearance > 0.01) break;
     }
     // A pose whose file form (canonical quaternion) reads back to itself.
     Pose pose = best_pose;
@@ -593,6 +596,19 @@ class TreeBuilder {
     for (const Leaf& leaf : scene_.leaves)
       if (leafIsClear(leaf)) kept.push_back(leaf);
     scene_.leaves = kept;
+  }
+
+  // Whether a tag at `centre` is nearer the target cluster's centre than any
+  // other cluster's, by a margin: target extraction picks the cluster nearest
+  // the tag, so the tag must mark the target unambiguously.
+  bool marksTarget(const Vector3d& centre) const {
+    constexpr double kMargin = 0.02;
+    const Cluster& target = scene_.clusters[scene_.target_cluster];
+    const double to_target = (target.center(scene_.fruitlets) - centre).norm();
+    for (const Cluster& c : scene_.clusters)
+      if (c.id != target.id && (c.center(scene_.fruitlets) - centre).norm() < to_target + kMargin)
+        return false;
+    return true;
   }
 
   // Smallest gap between the tag (and the space in front of it) and any

@@ -79,6 +79,13 @@ TEST(SimScene, EveryTopologyAndFoliageMeetsTheSceneRequirements) {
         EXPECT_GE(leaf.length, 0.04 - 1e-9);
         EXPECT_LE(leaf.length, 0.09 + 1e-9);
       }
+      // The tag marks the target: it is nearer the target's centre than any
+      // other cluster's.
+      const double to_target = (scene.tag.pose.translation() - centre).norm();
+      for (const Cluster& c : scene.clusters)
+        if (c.id != target.id) {
+          EXPECT_GT((scene.tag.pose.translation() - c.center(scene.fruitlets)).norm(), to_target);
+        }
       // The tag hangs within a few cm of the target and faces the robot.
       const Eigen::Vector3d tag_z = scene.tag.pose.linear().col(2);
       EXPECT_LT((scene.tag.pose.translation() - centre).norm(), 0.09);
