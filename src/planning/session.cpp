@@ -2,6 +2,7 @@
 // pieces around it set up the robot, the simulated camera and the output.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
@@ -29,6 +30,9 @@ namespace {
 /// gives up (nothing reachable).
 constexpr int kFallbackAfterRounds = 3;
 constexpr int kGiveUpAfterRounds = 12;
+/// Idle rounds after which the utility threshold no longer applies, for the
+/// rest of the session.
+constexpr int kRelaxAfterRounds = 4;
 
 void prepareOutput(const std::filesystem::path& output) {
   if (output.empty()) throw Error("session: no output folder");
@@ -146,6 +150,7 @@ class Session {
   std::optional<SimCamera> camera_;
   std::optional<DualMap> map_;
   std::optional<ViewpointPlanner> planner_;
+  bool relaxed_ = false;  // the utility threshold no longer applies (kRelaxAfterRounds)
   RunResult result_;
   int frame_ = 0;
   double last_map_update_s_ = 0;
@@ -250,6 +255,10 @@ bool Session::step() {
       break;
     }
     const bool fallback = idle_rounds >= kFallbackAfterRounds;
+    // Once nothing was worth its travel for a while, informative views are
+    // used up for good: from then on the most informative view is taken
+    // whatever its cost, so the budget still buys views.
+    if (idle_rounds >= kRelaxAfterRounds) relaxed_ = true;
     ProposalRound round = planner_->propose(*map_, cfg_.camera, robot_->cameraPose(),
                                             &robot_->workspace, cfg_.threads, fallback);
     ++record.rounds;
@@ -263,10 +272,14 @@ bool Session::step() {
     record.sampled += round.sampled;
     record.targets = round.targets;
     record.fallback = round.fallback;
+    if (relaxed_)
+      for (Candidate& c : round.candidates) setRelaxedUtility(c);
     UtilityHeap heap(std::move(round.candidates));
+    const double threshold =
+        relaxed_ ? -std::numeric_limits<double>::infinity() : planner_->threshold();
     int attempts = 0;
     while (attempts < cfg_.planner.max_attempts && !budget_.spent()) {
-      std::optional<Candidate> candidate = heap.popAbove(planner_->threshold());
+      std::optional<Candidate> candidate = heap.popAbove(threshold);
       if (!candidate) break;
       tried_any = true;
       ++attempts;

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <algorithm>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/utility_heap.hpp>
@@ -34,6 +35,13 @@ std::optional<Candidate> UtilityHeap::popAbove(double threshold) {
 void setUtility(Candidate& candidate, const Eigen::Vector3d& camera_position, double alpha) {
   candidate.cost = (candidate.position() - camera_position).norm();
   candidate.utility = candidate.ig - alpha * candidate.cost;
+}
+
+void setRelaxedUtility(Candidate& candidate) {
+  // The cost term is below 1e-5 (views lie within metres), far below any IG
+  // difference that matters, so it only orders (near) ties.
+  constexpr double kTieBreakPerMetre = 1e-6;
+  if (std::isfinite(candidate.ig)) candidate.utility = candidate.ig + kTieBreakPerMetre * candidate.cost;
 }
 
 }  // namespace fvp

@@ -14,11 +14,14 @@ struct FruitletViews {
   std::vector<const EllipseRow*> sized;
 };
 
+// The view that sets the size, among those whose mask fills its ellipse;
+// nullptr when there is none.
 const EllipseRow* chosenView(std::vector<const EllipseRow*> views,
                              const FinalSizeOptions& options) {
-  const auto poor_fill = [&](const EllipseRow* e) { return e->fill < options.min_fill; };
-  if (!std::all_of(views.begin(), views.end(), poor_fill))
-    views.erase(std::remove_if(views.begin(), views.end(), poor_fill), views.end());
+  views.erase(std::remove_if(views.begin(), views.end(),
+                             [&](const EllipseRow* e) { return e->fill < options.min_fill; }),
+              views.end());
+  if (views.empty()) return nullptr;
   // Sorted by size, then by (frame, detection) so that ties are deterministic.
   std::sort(views.begin(), views.end(), [](const EllipseRow* a, const EllipseRow* b) {
     if (a->size_mm != b->size_mm) return a->size_mm < b->size_mm;
@@ -51,8 +54,8 @@ std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
 
   std::vector<SizeRow> sizes;
   for (const auto& [fruitlet, views] : fruitlets) {
-    if (views.sized.empty()) continue;
     const EllipseRow* view = chosenView(views.sized, options);
+    if (!view) continue;
     SizeRow row;
     row.fruitlet = fruitlet;
     row.size_mm = view->size_mm;

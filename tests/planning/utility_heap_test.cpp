@@ -63,4 +63,25 @@ TEST(Utility, IsGainMinusWeightedDistance) {
   EXPECT_NEAR(c.utility, 0.8 - 0.2 * 5.0, 1e-12);
 }
 
+TEST(Utility, RelaxedOrderIsGainThenTheFartherView) {
+  // IG 0.3 far, IG 0.3 near, IG 0.31 near, IG 0 far, IG 0 near, no IG.
+  const double igs[] = {0.3, 0.3, 0.31, 0.0, 0.0};
+  const double costs[] = {0.9, 0.1, 0.1, 1.2, 0.2};
+  fvp::UtilityHeap heap;
+  for (int i = 0; i < 5; ++i) {
+    fvp::Candidate c = withUtility(-1, i);
+    c.ig = igs[i];
+    c.cost = costs[i];
+    fvp::setRelaxedUtility(c);
+    heap.push(c);
+  }
+  fvp::Candidate naive = withUtility(-5, 5);  // naive samplers have no IG: left alone
+  fvp::setRelaxedUtility(naive);
+  EXPECT_EQ(naive.utility, -5);
+  heap.push(naive);
+  std::vector<int> order;
+  while (!heap.empty()) order.push_back(heap.pop().index);
+  EXPECT_EQ(order, (std::vector<int>{2, 0, 1, 3, 4, 5}));
+}
+
 }  // namespace

@@ -43,5 +43,32 @@ TEST(FinalSizes, LargestOrMedianViewAndMeanPosition) {
   EXPECT_DOUBLE_EQ(median[1].size_mm, 12.0);  // upper median of two
 }
 
+TEST(FinalSizes, OnlyViewsThatFillTheirEllipseSetTheSize) {
+  // Fruitlet 0: a merged mask (fill 0.6) is the largest view; fruitlet 1 is
+  // never seen whole.
+  const std::vector<AssociationRow> associations = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0},
+                                                    {0, 2, 1}, {1, 2, 1}};
+  const std::vector<Eigen::Vector3d> positions(associations.size(), Eigen::Vector3d::Zero());
+  std::vector<EllipseRow> ellipses = {ellipse(0, 1, 10.0), ellipse(1, 1, 13.0),
+                                      ellipse(2, 1, 10.2), ellipse(0, 2, 6.0),
+                                      ellipse(1, 2, 7.0)};
+  ellipses[0].fill = 1.01;
+  ellipses[1].fill = 0.6;
+  ellipses[2].fill = 0.95;
+  ellipses[3].fill = 0.55;
+  ellipses[4].fill = 0.89;
+  const std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses);
+  ASSERT_EQ(sizes.size(), 1u);
+  EXPECT_EQ(sizes[0].fruitlet, 0);
+  EXPECT_DOUBLE_EQ(sizes[0].size_mm, 10.2);
+  EXPECT_EQ(sizes[0].frame, 2);
+  FinalSizeOptions off;
+  off.min_fill = 0;
+  const std::vector<SizeRow> ungated = finalSizes(associations, positions, ellipses, off);
+  ASSERT_EQ(ungated.size(), 2u);
+  EXPECT_DOUBLE_EQ(ungated[0].size_mm, 13.0);
+  EXPECT_DOUBLE_EQ(ungated[1].size_mm, 7.0);
+}
+
 }  // namespace
 }  // namespace fvp

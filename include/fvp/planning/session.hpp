@@ -84,9 +84,12 @@ struct RunResult {
   double budget_s = 0;
   double budget_used_s = 0;
   double wall_s = 0;  // wall time of the whole session
-  /// "budget"; "exhausted" (EDS: sphere used up); "converged" (no candidate
-  /// above the utility threshold over 12 rounds, the last 9 around the
-  /// Attention Region); "unreachable" (candidates above it, none reachable).
+  /// "budget"; "exhausted" (EDS: sphere used up); "converged" (12 rounds
+  /// without a candidate, the last 9 around the Attention Region);
+  /// "unreachable" (12 rounds of candidates, none reachable). After 4 idle
+  /// rounds the threshold is dropped for the rest of the session
+  /// (setRelaxedUtility): the paper plans until the budget is spent, so a
+  /// session does not stop just because no view is worth its travel any more.
   std::string stop_reason;
   AttentionRegion attention;
   double initial_unknown_m3 = 0;  // unknown volume in the Attention Region before any scan

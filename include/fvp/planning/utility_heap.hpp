@@ -38,4 +38,10 @@ class UtilityHeap {
 /// its cost and utility from `ig` (already set) and the current camera position.
 void setUtility(Candidate& candidate, const Eigen::Vector3d& camera_position, double alpha);
 
+/// The ordering used once no candidate beats the threshold: IG alone, and
+/// among equal IGs (typically all zero: nothing unknown left in view) the
+/// candidate farthest from the camera, the most different view. Leaves
+/// candidates without an IG (naive samplers) as they are.
+void setRelaxedUtility(Candidate& candidate);
+
 }  // namespace fvp
