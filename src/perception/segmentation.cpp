@@ -90,8 +90,10 @@ std::vector<int> enclosingInstances(const cv::Mat& components, int n, const cv::
   std::vector<int> enclosing(n, kOpen);
   const auto see = [&](int k, int label) {
     int& e = enclosing[k];
-    if (e == kOpen) e = label;
-    else if (e != label) e = kUnlabelled;
+    if (e == kOpen)
+      e = label;
+    else if (e != label)
+      e = kUnlabelled;
   };
   constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
   for (int v = 0; v < components.rows; ++v)

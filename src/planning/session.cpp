@@ -2,7 +2,6 @@
 // pieces around it set up the robot, the simulated camera and the output.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
@@ -17,6 +16,7 @@
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/inverse_kinematics.hpp>
+#include <limits>
 #include <optional>
 
 #include "collision_environment.hpp"

@@ -1,5 +1,5 @@
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/utility_heap.hpp>
 
@@ -41,7 +41,8 @@ void setRelaxedUtility(Candidate& candidate) {
   // The cost term is below 1e-5 (views lie within metres), far below any IG
   // difference that matters, so it only orders (near) ties.
   constexpr double kTieBreakPerMetre = 1e-6;
-  if (std::isfinite(candidate.ig)) candidate.utility = candidate.ig + kTieBreakPerMetre * candidate.cost;
+  if (std::isfinite(candidate.ig))
+    candidate.utility = candidate.ig + kTieBreakPerMetre * candidate.cost;
 }
 
 }  // namespace fvp

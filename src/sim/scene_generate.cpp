@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/sim/scene.hpp>
+#include <limits>
 #include <optional>
 
 #include "leaf_shape.hpp"

@@ -122,7 +122,8 @@ TEST(Experiment, KeepFramesKeepsTheImages) {
   options.topologies = {"spindle"};
   options.keep_frames = true;
   runExperiment(options, results, fakeRun);
-  EXPECT_TRUE(fs::exists(planTrials(options)[0].folder(results) / "images" / "left" / "000000.png"));
+  EXPECT_TRUE(
+      fs::exists(planTrials(options)[0].folder(results) / "images" / "left" / "000000.png"));
 }
 
 TEST(Experiment, ResumesSkippingFinishedAndRedoingInterruptedTrials) {

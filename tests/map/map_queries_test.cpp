@@ -72,7 +72,8 @@ TEST(UnknownVolume, ConflictingEvidenceDoesNotMakeAVoxelUnknownAgain) {
   // occupancy returns to the 0.4-0.6 band, yet it has been observed.
   DualMap map(region());
   const Eigen::Vector3d origin = region().center + Eigen::Vector3d(0, 0, 0.3);
-  const Eigen::Vector3d leaf = region().center, behind = region().center - Eigen::Vector3d(0, 0, 0.03);
+  const Eigen::Vector3d leaf = region().center,
+                        behind = region().center - Eigen::Vector3d(0, 0, 0.03);
   const auto scan = [&](const Eigen::Vector3d& point) {
     LabeledCloud cloud;
     cloud.origin = origin;

@@ -376,9 +376,9 @@ TEST(SimEvaluation, PerceptionAgainstTruth) {
           << " fruitlets >= 80% visible (min "
           << (totals.iou.empty() ? 0 : *std::min_element(totals.iou.begin(), totals.iou.end()))
           << "); within the SGBM depth range: " << mean(totals.iou_in_range) << " over "
-          << totals.iou_in_range.size() << "; within 0.6 m (the map's range): "
-          << mean(totals.iou_near) << " over " << totals.iou_near.size()
-          << "\ndisparity: median |error| "
+          << totals.iou_in_range.size()
+          << "; within 0.6 m (the map's range): " << mean(totals.iou_near) << " over "
+          << totals.iou_near.size() << "\ndisparity: median |error| "
           << median(totals.disparity_error) << " px, mean " << mean(totals.disparity_error)
           << " px, on " << totals.valid_fruitlet_pixels << " of " << totals.fruitlet_pixels
           << " in-range true fruitlet pixels with an estimate\ncentroids: median error "

@@ -46,12 +46,11 @@ TEST(FinalSizes, LargestOrMedianViewAndMeanPosition) {
 TEST(FinalSizes, OnlyViewsThatFillTheirEllipseSetTheSize) {
   // Fruitlet 0: a merged mask (fill 0.6) is the largest view; fruitlet 1 is
   // never seen whole.
-  const std::vector<AssociationRow> associations = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0},
-                                                    {0, 2, 1}, {1, 2, 1}};
+  const std::vector<AssociationRow> associations = {
+      {0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {0, 2, 1}, {1, 2, 1}};
   const std::vector<Eigen::Vector3d> positions(associations.size(), Eigen::Vector3d::Zero());
-  std::vector<EllipseRow> ellipses = {ellipse(0, 1, 10.0), ellipse(1, 1, 13.0),
-                                      ellipse(2, 1, 10.2), ellipse(0, 2, 6.0),
-                                      ellipse(1, 2, 7.0)};
+  std::vector<EllipseRow> ellipses = {ellipse(0, 1, 10.0), ellipse(1, 1, 13.0), ellipse(2, 1, 10.2),
+                                      ellipse(0, 2, 6.0), ellipse(1, 2, 7.0)};
   ellipses[0].fill = 1.01;
   ellipses[1].fill = 0.6;
   ellipses[2].fill = 0.95;

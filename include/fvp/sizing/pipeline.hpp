@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/tables.hpp>
+#include <fvp/perception/centroids.hpp>
 #include <fvp/sizing/association.hpp>
 #include <fvp/sizing/ellipse.hpp>
 #include <fvp/sizing/final_sizes.hpp>
 #include <fvp/sizing/metrics.hpp>
-#include <fvp/perception/centroids.hpp>
 #include <fvp/sizing/registration.hpp>
 #include <optional>
 #include <string>
