@@ -30,6 +30,7 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   else
     throw fvp::cli::UsageError("--final wants largest or median, not '" + aggregate + "'");
   options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels"));
+  options.ellipse.edge_px = args.number("edge-px");
   options.final_size.min_fill = args.number("min-fill");
   return options;
 }
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
         .option("disparity", "median", "disparity of a mask: median or max")
         .option("final", "largest", "size of a fruitlet over its views: largest or median")
         .option("min-pixels", "5", "smallest mask sized, pixels")
+        .option("edge-px", "0.3", "added to both ellipse axes: the pixel-centre hull's inward bias")
         .option("min-fill", "0.9",
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
         .option("bound", "0.01", "registration: largest offset component, metres")

@@ -119,6 +119,8 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   if (fit_points.size() < 5) return std::nullopt;
   EllipseRow row = ellipseRow(cv::fitEllipse(fit_points));
   if (!std::isfinite(row.minor_px) || row.minor_px <= 0) return std::nullopt;
+  row.major_px += options.edge_px;
+  row.minor_px += options.edge_px;
   row.detection = detection;
   row.disparity_px = d;
   row.size_mm = 1000.0 * baseline * row.minor_px / d;

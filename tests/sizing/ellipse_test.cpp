@@ -27,7 +27,7 @@ cv::Mat renderEllipse(cv::Size size, cv::Point2d centre, double semi_a, double s
 TEST(Ellipse, DiscOfKnownDiameterAtKnownDisparityIsSizedWithinOnePercent) {
   const StereoCamera camera = StereoCamera::fieldDefault();
   for (double diameter_mm : {7.0, 10.0, 14.0}) {
-    for (double depth : {0.3, 0.35}) {  // >= 34 px across
+    for (double depth : {0.3, 0.35, 0.45, 0.55}) {  // 22-81 px across
       const double radius_px = camera.fx() * diameter_mm / 2000.0 / depth;
       const cv::Mat labels = renderEllipse({200, 160}, {97.3, 81.6}, radius_px, radius_px, 0, 3);
       const cv::Mat disparity(labels.size(), CV_32FC1,
@@ -49,17 +49,24 @@ TEST(Ellipse, DiscOfKnownDiameterAtKnownDisparityIsSizedWithinOnePercent) {
   }
 }
 
-TEST(Ellipse, SmallDiscsComeOutSlightlySmall) {
-  // The hull of pixel centres lies up to half a pixel inside the true edge:
-  // a 7 mm disc at 0.45 m (27 px across) is sized 1-1.5% small.
+TEST(Ellipse, SmallDiscsOverSubpixelPositionsAreWithinOnePercent) {
+  // A 7 mm disc at 0.45 m (27 px across) at 25 sub-pixel centres; without
+  // the edge correction the pixel-centre hull sizes it 1-1.5 % small.
   const StereoCamera camera = StereoCamera::fieldDefault();
   const double radius_px = camera.fx() * 0.0035 / 0.45;
-  const cv::Mat labels = renderEllipse({80, 80}, {40.4, 39.8}, radius_px, radius_px, 0, 1);
-  const cv::Mat disparity(labels.size(), CV_32FC1, cv::Scalar(camera.disparityFromDepth(0.45)));
-  const auto row = fitDetectionEllipse(labels, disparity, 1, camera.baseline());
-  ASSERT_TRUE(row);
-  EXPECT_LT(row->size_mm, 7.0);
-  EXPECT_GT(row->size_mm, 7.0 * 0.985);
+  const cv::Mat disparity(80, 80, CV_32FC1, cv::Scalar(camera.disparityFromDepth(0.45)));
+  EllipseOptions uncorrected;
+  uncorrected.edge_px = 0;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const cv::Mat labels =
+          renderEllipse({80, 80}, {40 + 0.2 * i, 39 + 0.2 * j}, radius_px, radius_px, 0, 1);
+      const auto row = fitDetectionEllipse(labels, disparity, 1, camera.baseline());
+      ASSERT_TRUE(row);
+      EXPECT_NEAR(row->size_mm, 7.0, 0.07);
+      EXPECT_LT(fitDetectionEllipse(labels, disparity, 1, camera.baseline(), uncorrected)->size_mm,
+                7.0);
+    }
 }
 
 TEST(Ellipse, RotatedEllipseAxesAndAngle) {

@@ -2,7 +2,8 @@
 // Ellipse fitting and per-view sizing (DESIGN.md section 3 "Sizing"):
 // cv::fitEllipse on the convex hull of a detection's mask pixels (the
 // authors' code), then
-// size = baseline * minor_axis_px / d, d a disparity statistic of the mask.
+// size = baseline * minor_axis_px / d, d a disparity statistic of the mask,
+// the axes corrected for the pixel-centre hull's inward bias (edge_px).
 
 #include <fvp/io/tables.hpp>
 #include <opencv2/core.hpp>
@@ -19,6 +20,12 @@ enum class DisparityStatistic {
 struct EllipseOptions {
   DisparityStatistic disparity = DisparityStatistic::Median;
   int min_pixels = 5;  // smaller masks are not sized
+  /// Added to both fitted axes, pixels. The hull of pixel centres lies inside
+  /// the true edge of a shape rasterised by pixel centres: over 25 sub-pixel
+  /// positions a disc's minor axis came out 0.46 px short at 20 px across,
+  /// 0.33 at 25-30 px, 0.31 at 40, 0.25 at 50-60 and 0.22 at 80 (-1.3 % for
+  /// a 7 mm fruitlet at 0.45 m). 0.3 px leaves under 0.8 % from 20 px up.
+  double edge_px = 0.3;
 };
 
 /// The ellipse and size of detection `detection` of `labels` (CV_16UC1 or
