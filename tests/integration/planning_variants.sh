@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
-# fvp-run for all eight Table I variants, each on a different topology x
-# foliage scene (the nine combinations are covered over the variants and one
-# extra run), at quarter-budget, half image scale and --compute-time fixed so
+# fvp-run for all eight Table I variants on every topology x foliage scene
+# (72 runs), at a 6 s budget, half image scale and --compute-time fixed so
 # that CI stays short; then fvp-plan on the map one of them wrote.
 set -euo pipefail
 BUILD=$1
@@ -27,21 +26,24 @@ foliages=(low medium high)
 i=0
 for topology in "${topologies[@]}"; do
   for foliage in "${foliages[@]}"; do
-    variant=${variants[$((i % 8))]}
     scene=$WORK/$topology-$foliage.yaml
     "$TOOLS/fvp-sim-scene" --topology "$topology" --foliage "$foliage" --seed $((i + 1)) -o "$scene" 2>/dev/null
-    out=$WORK/run-$variant-$topology-$foliage
-    "$TOOLS/fvp-run" --scene "$scene" --planner "$variant" --budget 6 -o "$out" --scale 0.5 \
-      --compute-time fixed --workspace "$WORK/workspace.bt" --workspace-samples 100000 \
-      --seed 3 --quiet 2> "$out.log" || { cat "$out.log" >&2; fail "$variant on $topology/$foliage"; }
-    for f in run.csv attention.yaml ground_truth.yaml coarse.bt fine.ot session.yaml \
-             poses/000000.yaml images/left/000000.png disparities/000000.tiff masks/000000.png; do
-      [ -e "$out/$f" ] || fail "$variant on $topology/$foliage: no $f"
-    done
-    views=$(grep -c . <(ls "$out/poses"))
-    [ "$views" -ge 2 ] || fail "$variant on $topology/$foliage: only $views views"
-    tail -n 1 "$out.log"
     i=$((i + 1))
+    for variant in "${variants[@]}"; do
+      out=$WORK/run-$variant-$topology-$foliage
+      "$TOOLS/fvp-run" --scene "$scene" --planner "$variant" --budget 6 -o "$out" --scale 0.5 \
+        --compute-time fixed --workspace "$WORK/workspace.bt" --workspace-samples 100000 \
+        --seed 3 --quiet 2> "$out.log" || { cat "$out.log" >&2; fail "$variant on $topology/$foliage"; }
+      for f in run.csv attention.yaml ground_truth.yaml coarse.bt fine.ot session.yaml \
+               poses/000000.yaml images/left/000000.png disparities/000000.tiff masks/000000.png; do
+        [ -e "$out/$f" ] || fail "$variant on $topology/$foliage: no $f"
+      done
+      views=$(grep -c . <(ls "$out/poses"))
+      [ "$views" -ge 2 ] || fail "$variant on $topology/$foliage: only $views views"
+      tail -n 1 "$out.log"
+      # Keep the work folder small; fvp-plan below reads the first run.
+      [ "$out" = "$WORK/run-fvp-spindle-low" ] || rm -rf "$out/images" "$out/disparities"
+    done
   done
 done
 
