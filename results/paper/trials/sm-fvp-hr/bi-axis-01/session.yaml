@@ -1,0 +1,27 @@
+planner: sm-fvp-hr
+seed: 8687608297753778392
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.38900060000000003
+    y: -1.118617
+    z: 0.95155679999999998
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 33
+candidates: 4222
+attempts: 33
+budget_used_s: 119.4344910902815
+wall_s: 114.172508044
+stop_reason: budget
+initial_unknown_m3: 0.00090544500000000006
+final_unknown_m3: 0.000169128

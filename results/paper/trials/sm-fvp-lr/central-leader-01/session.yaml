@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 1436737650231387206
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.31984500000000005
+    y: -1.4989195999999998
+    z: 1.2307733999999997
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 44
+candidates: 3981
+attempts: 47
+budget_used_s: 119.82741276734828
+wall_s: 79.070019986999995
+stop_reason: budget
+initial_unknown_m3: 0.000919
+final_unknown_m3: 0
