@@ -22,6 +22,9 @@ struct Pixel {
   int u, v;
 };
 
+// The 4-neighbourhood.
+constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+
 // DBSCAN over the 3D points of one colour's pixels; writes instance ids
 // (starting at `next_id`) into `instances` and returns the next free id.
 int clusterColor(const std::vector<Pixel>& pixels, const cv::Mat& disparity,
@@ -61,7 +64,6 @@ void growInstances(const cv::Mat& colors, const cv::Mat& passable, int max_steps
   for (int v = 0; v < instances.rows; ++v)
     for (int u = 0; u < instances.cols; ++u)
       if (instances.at<int>(v, u) != kUnlabelled) queue.push_back({u, v});
-  constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
   while (!queue.empty()) {
     const Pixel px = queue.front();
     queue.pop_front();
@@ -95,7 +97,6 @@ std::vector<int> enclosingInstances(const cv::Mat& components, int n, const cv::
     else if (e != label)
       e = kUnlabelled;
   };
-  constexpr std::array<Pixel, 4> kSteps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
   for (int v = 0; v < components.rows; ++v)
     for (int u = 0; u < components.cols; ++u) {
       const int k = components.at<int>(v, u);
