@@ -12,12 +12,14 @@ int main(int argc, char** argv) {
                         "Computes each detection's centroid (centroids.csv, when missing) and one\n"
                         "translation offset per frame in its camera frame that aligns all frames'\n"
                         "centroids (registration.csv): the all-pairs arctan-robust objective,\n"
-                        "solved by Ceres's bounded trust-region method, the frame with most\n"
-                        "centroids held fixed.");
+                        "solved by Ceres's bounded trust-region method, then refined from that\n"
+                        "solution at a narrower scale; the frame with most centroids held fixed.");
     args.positionals("CAPTURE...", 1, -1, "capture folders (poses, disparities, masks)")
         .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
         .option("bound", "0.01", "largest offset component, metres")
         .option("scale", "0.007", "arctan loss scale on the distance, metres")
+        .option("refine-scale", "0.002",
+                "scale of the refinement from that solution, metres (0: none)")
         .option("max-iterations", "200", "trust-region iterations")
         .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute centroids.csv even when it exists");
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
     options.centroids.use_attention = !args.has("no-attention");
     options.registration.bound = args.number("bound");
     options.registration.scale = args.number("scale");
+    options.registration.refine_scale = args.number("refine-scale");
+    options.registration.refine_scale = args.number("refine-scale");
     options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;

@@ -63,6 +63,7 @@ class FixedPairResidual final : public ceres::SizedCostFunction<3, 3> {
 void checkOptions(const RegistrationOptions& options) {
   if (!(options.bound > 0)) throw Error("registration: bound must be > 0");
   if (!(options.scale > 0)) throw Error("registration: scale must be > 0");
+  if (!(options.refine_scale >= 0)) throw Error("registration: refine_scale must be >= 0");
   if (options.max_iterations < 1) throw Error("registration: max_iterations must be >= 1");
 }
 
@@ -110,6 +111,22 @@ ceres::Solver::Options solverOptions(const RegistrationOptions& options) {
   return solver;
 }
 
+// The refinement narrows the loss: at 7 mm a spurious centroid 1 cm from a
+// fruitlet still has weight rho'(s) ~ 0.2 and drags a frame with few true
+// detections by 1-2 mm; once the wide scale has found the basin, a narrow one
+// keeps only pairs that already agree.
+bool refines(const RegistrationOptions& options) {
+  return options.refine_scale > 0 && options.refine_scale < options.scale;
+}
+
+void solve(ceres::Problem& problem, const RegistrationOptions& options,
+           ceres::Solver::Summary& summary, RegistrationResult& result) {
+  ceres::Solve(solverOptions(options), &problem, &summary);
+  if (summary.termination_type == ceres::FAILURE)
+    throw Error("registration: Ceres failed: " + summary.message);
+  result.iterations += static_cast<int>(summary.iterations.size());
+}
+
 }  // namespace
 
 int defaultFixedFrame(const std::vector<RegistrationFrame>& frames) {
@@ -136,11 +153,13 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
   result.fixed_frame = frames[fixed].frame;
 
   // Ceres's ArctanLoss(a) is rho(s) = a atan(s / a) on the squared norm s, so
-  // a = scale^2 puts the scale on the distance (scipy's f_scale).
+  // a = scale^2 puts the scale on the distance (scipy's f_scale). The wrapper
+  // lets the refinement swap the scale without rebuilding the problem.
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  ceres::ArctanLoss loss(options.scale * options.scale);
+  ceres::LossFunctionWrapper loss(new ceres::ArctanLoss(options.scale * options.scale),
+                                  ceres::TAKE_OWNERSHIP);
 
   std::vector<Eigen::Vector3d>& t = result.offsets;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -163,13 +182,16 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
   }
   if (parameters == 0) return result;
 
+  const double final_scale = refines(options) ? options.refine_scale : options.scale;
+  result.initial_cost = registrationCost(frames, t, final_scale);
   ceres::Solver::Summary summary;
-  ceres::Solve(solverOptions(options), &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE)
-    throw Error("registration: Ceres failed: " + summary.message);
-  result.initial_cost = summary.initial_cost;
+  solve(problem, options, summary, result);
+  if (refines(options)) {
+    loss.Reset(new ceres::ArctanLoss(options.refine_scale * options.refine_scale),
+               ceres::TAKE_OWNERSHIP);
+    solve(problem, options, summary, result);
+  }
   result.final_cost = summary.final_cost;
-  result.iterations = static_cast<int>(summary.iterations.size());
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   return result;
 }

@@ -39,8 +39,10 @@ struct GradientDescent {
     return total;
   }
 
-  std::vector<Eigen::Vector3d> solve() const {
-    std::vector<Eigen::Vector3d> t(frames.size(), Eigen::Vector3d::Zero()), g, trial;
+  // From `t` (default: zero offsets).
+  std::vector<Eigen::Vector3d> solve(std::vector<Eigen::Vector3d> t = {}) const {
+    if (t.empty()) t.assign(frames.size(), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> g, trial;
     double step = 1e-3, f = cost(t, &g);
     for (int iteration = 0; iteration < 20000 && step > 1e-12; ++iteration) {
       trial = t;
@@ -93,41 +95,57 @@ TEST(Registration, RecoversKnownOffsetsWithMissedAndSpuriousDetections) {
 }
 
 // Spurious centroids anywhere in the Attention Region, some of them within
-// 1-1.5 cm of a fruitlet: the arctan loss still gives such pairs a weight
-// of ~0.1 (rho'(s) = 1 / (1 + (s / s0^2)^2)), which pulls a frame with few
-// true detections by up to ~1-2 mm. Measured over 40 seeds: 94.6% of frames
-// within 0.5 mm (tests/sizing/registration_test.cpp; see the report).
-TEST(Registration, MostOffsetsRecoveredWhenSpuriousDetectionsLieAnywhere) {
-  int frames = 0, within = 0;
-  std::vector<double> all;
+// 1-1.5 cm of a fruitlet. At the 7 mm scale alone such a pair keeps a weight
+// of ~0.1-0.2 (rho'(s) = 1 / (1 + (s / s0^2)^2)) and pulls a frame with few
+// true detections by 1-2 mm (94.6% of frames within 0.5 mm over 40 seeds);
+// the 2 mm refinement removes that pull.
+TEST(Registration, RecoversKnownOffsetsWhenSpuriousDetectionsLieAnywhere) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const test::SyntheticCapture s = test::makeSyntheticCapture(seed);
-    for (double error : frameErrors(s, registerFrames(s.frames).offsets)) {
-      ++frames;
-      within += error < 0.0005;
-      all.push_back(error);
-    }
+    for (double error : frameErrors(s, registerFrames(s.frames).offsets))
+      EXPECT_LT(error, 0.0005) << "seed " << seed;
   }
-  std::sort(all.begin(), all.end());
-  EXPECT_GE(within, 0.9 * frames);
-  EXPECT_LT(all[all.size() / 2], 0.0002);  // median
 }
 
+// Centroids of real masks scatter by ~0.5 mm (the perception study's median
+// error is 0.4 mm): the narrow stage still counts true pairs as inliers.
+TEST(Registration, RecoversKnownOffsetsWithHalfMillimetreCentroidNoise) {
+  test::SyntheticOptions noisy;
+  noisy.noise = 0.0003;  // per axis: ~0.5 mm per centroid
+  std::vector<double> errors;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const test::SyntheticCapture s = test::makeSyntheticCapture(seed, noisy);
+    for (double error : frameErrors(s, registerFrames(s.frames).offsets)) errors.push_back(error);
+  }
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.0005);      // median
+  EXPECT_LT(errors[errors.size() * 9 / 10], 0.001);  // 90th percentile
+}
+
+// Both stages against a hand-written projected gradient descent of the same
+// objective, started the same way: 7 mm from zero, then 2 mm from there.
 TEST(Registration, AgreesWithIndependentGradientDescent) {
   test::SyntheticOptions hard;  // packed fruitlets, spurious centroids anywhere
   hard.min_separation = 0.015;
   for (std::uint64_t seed = 11; seed <= 14; ++seed) {
     const test::SyntheticCapture s = test::makeSyntheticCapture(seed, hard);
-    const RegistrationResult ceres = registerFrames(s.frames);
-    const GradientDescent descent{s.frames, 0.007, 0.01, s.fixed_index};
-    const std::vector<Eigen::Vector3d> reference = descent.solve();
-    for (std::size_t i = 0; i < reference.size(); ++i)
-      EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001)
-          << "seed " << seed << " frame " << i;
+    const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
+    const GradientDescent narrow{s.frames, 0.002, 0.01, s.fixed_index};
+    RegistrationOptions single;
+    single.refine_scale = 0;
+    const std::vector<std::pair<RegistrationOptions, std::vector<Eigen::Vector3d>>> cases = {
+        {single, wide.solve()}, {RegistrationOptions{}, narrow.solve(wide.solve())}};
+    for (const auto& [options, reference] : cases) {
+      const RegistrationResult ceres = registerFrames(s.frames, options);
+      for (std::size_t i = 0; i < reference.size(); ++i)
+        EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001)
+            << "seed " << seed << " frame " << i << " refine " << options.refine_scale;
+    }
     // Same objective: the library's cost equals the hand-written one.
-    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.007),
-                descent.cost(ceres.offsets, nullptr), 1e-15);
-    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.007), ceres.final_cost, 1e-12);
+    const RegistrationResult ceres = registerFrames(s.frames);
+    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.002),
+                narrow.cost(ceres.offsets, nullptr), 1e-15);
+    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.002), ceres.final_cost, 1e-12);
   }
 }
 
@@ -177,6 +195,9 @@ TEST(Registration, RejectsBadOptions) {
   options.scale = 0;
   EXPECT_THROW(registerFrames({}, options), Error);
   options = {};
+  options.refine_scale = -1;
+  EXPECT_THROW(registerFrames({}, options), Error);
+  options = {};
   options.fixed_frame = 99;
   std::vector<RegistrationFrame> frames(1);
   EXPECT_THROW(registerFrames(frames, options), Error);
@@ -195,29 +216,35 @@ namespace {
 TEST(DISABLED_RegistrationSweep, FramesWithinHalfAMillimetre) {
   struct Case {
     const char* name;
-    double separation, clearance, spurious;
+    double separation, clearance, spurious, noise;
   };
   for (const Case& c :
-       {Case{"fruitlets >= 2 cm apart, spurious >= 2 cm from them", 0.02, 0.02, 0.2},
-        Case{"fruitlets >= 2 cm apart, spurious anywhere", 0.02, 0, 0.2},
-        Case{"fruitlets >= 1.5 cm apart, spurious anywhere", 0.015, 0, 0.2},
-        Case{"fruitlets >= 2 cm apart, no spurious", 0.02, 0, 0}}) {
+       {Case{"fruitlets >= 2 cm apart, spurious >= 2 cm from them", 0.02, 0.02, 0.2, 0.0001},
+        Case{"fruitlets >= 2 cm apart, spurious anywhere", 0.02, 0, 0.2, 0.0001},
+        Case{"fruitlets >= 1.5 cm apart, spurious anywhere", 0.015, 0, 0.2, 0.0001},
+        Case{"fruitlets >= 2 cm apart, no spurious", 0.02, 0, 0, 0.0001},
+        Case{"spurious anywhere, 0.3 mm noise per axis", 0.02, 0, 0.2, 0.0003}}) {
     test::SyntheticOptions options;
     options.min_separation = c.separation;
     options.spurious_clearance = c.clearance;
     options.spurious = c.spurious;
-    int frames = 0, within = 0;
-    double worst = 0;
-    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-      const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
-      for (double error : frameErrors(s, registerFrames(s.frames).offsets)) {
-        ++frames;
-        within += error < 0.0005;
-        worst = std::max(worst, error);
+    options.noise = c.noise;
+    for (double refine : {0.0, 0.002}) {
+      RegistrationOptions registration;
+      registration.refine_scale = refine;
+      int frames = 0, within = 0;
+      double worst = 0;
+      for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
+        for (double error : frameErrors(s, registerFrames(s.frames, registration).offsets)) {
+          ++frames;
+          within += error < 0.0005;
+          worst = std::max(worst, error);
+        }
       }
+      std::printf("%s, refine %.0f mm: %d/%d frames within 0.5 mm, worst %.3f mm\n", c.name,
+                  refine * 1e3, within, frames, worst * 1e3);
     }
-    std::printf("%s: %d/%d frames within 0.5 mm, worst %.3f mm\n", c.name, within, frames,
-                worst * 1e3);
   }
 }
 
@@ -229,8 +256,9 @@ TEST(DISABLED_RegistrationSweep, AgreementWithGradientDescent) {
     for (std::uint64_t seed = 11; seed <= 30; ++seed) {
       const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
       const RegistrationResult ceres = registerFrames(s.frames);
+      const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
       const std::vector<Eigen::Vector3d> reference =
-          GradientDescent{s.frames, 0.007, 0.01, s.fixed_index}.solve();
+          GradientDescent{s.frames, 0.002, 0.01, s.fixed_index}.solve(wide.solve());
       for (std::size_t i = 0; i < reference.size(); ++i)
         worst = std::max(worst, (ceres.offsets[i] - reference[i]).norm());
     }

@@ -11,7 +11,10 @@
 // ArctanLoss(s0^2)): pairs much closer than s0 count as least squares, pairs
 // much farther than s0 contribute a constant and so do not pull. Each offset
 // component is bounded to [-bound, bound]; the frame with most centroids is
-// held at zero. Solved with Ceres's bounded trust-region minimiser.
+// held at zero. Solved with Ceres's bounded trust-region minimiser, then
+// refined from that solution with the narrower refine_scale (0: no
+// refinement), which drops the residual pull of spurious centroids near a
+// fruitlet (DESIGN.md has the single 7 mm stage).
 
 #include <Eigen/Core>
 #include <optional>
@@ -26,8 +29,9 @@ struct RegistrationFrame {
 };
 
 struct RegistrationOptions {
-  double bound = 0.01;   // |offset component| <= bound, metres
-  double scale = 0.007;  // s0 of rho, metres
+  double bound = 0.01;          // |offset component| <= bound, metres
+  double scale = 0.007;         // s0 of rho, metres
+  double refine_scale = 0.002;  // s0 of the refinement stage; 0 or >= scale: none
   int max_iterations = 200;
   std::optional<int> fixed_frame;  // default: the frame with most centroids (lowest id on ties)
 };
@@ -35,9 +39,9 @@ struct RegistrationOptions {
 struct RegistrationResult {
   std::vector<Eigen::Vector3d> offsets;  // per input frame, camera frame, metres
   int fixed_frame = -1;                  // frame id held at zero (-1: no frames)
-  double initial_cost = 0;
-  double final_cost = 0;
-  int iterations = 0;
+  double initial_cost = 0;               // the objective at zero offsets, at the last stage's scale
+  double final_cost = 0;                 // ... and at the solution
+  int iterations = 0;                    // over both stages
   bool converged = false;
 };
 
