@@ -91,6 +91,25 @@ void parallelRows(int rows, int threads, const F& body) {
   for (auto& t : pool) t.join();
 }
 
+// Lane k of an Embree ray packet (RTCRayHit4, RTCRayHit16): a ray from
+// `origin` along `direction` with no hit yet.
+template <typename Packet>
+void initRay(Packet& rh, int k, const Vector3d& origin, const Vector3d& direction) {
+  rh.ray.org_x[k] = float(origin.x());
+  rh.ray.org_y[k] = float(origin.y());
+  rh.ray.org_z[k] = float(origin.z());
+  rh.ray.dir_x[k] = float(direction.x());
+  rh.ray.dir_y[k] = float(direction.y());
+  rh.ray.dir_z[k] = float(direction.z());
+  rh.ray.tnear[k] = 0.0f;
+  rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+  rh.ray.mask[k] = 0xffffffffu;
+  rh.ray.flags[k] = 0;
+  rh.ray.time[k] = 0;
+  rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -215,19 +234,7 @@ Vector3f Renderer::Impl::supersample(const Vector3d& origin, const Eigen::Matrix
   Vector3d dirs[4];
   for (int k = 0; k < 4; ++k) {
     dirs[k] = R * direction(k).normalized();
-    rh.ray.org_x[k] = float(origin.x());
-    rh.ray.org_y[k] = float(origin.y());
-    rh.ray.org_z[k] = float(origin.z());
-    rh.ray.dir_x[k] = float(dirs[k].x());
-    rh.ray.dir_y[k] = float(dirs[k].y());
-    rh.ray.dir_z[k] = float(dirs[k].z());
-    rh.ray.tnear[k] = 0.0f;
-    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-    rh.ray.mask[k] = 0xffffffffu;
-    rh.ray.flags[k] = 0;
-    rh.ray.time[k] = 0;
-    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    initRay(rh, k, origin, dirs[k]);
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -258,19 +265,7 @@ void Renderer::Impl::traceTile(const StereoCamera& camera, const Pose& pose, con
     const Vector3d d((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
     norms[k] = d.norm();
     dirs[k] = R * (d / norms[k]);
-    rh.ray.org_x[k] = float(origin.x());
-    rh.ray.org_y[k] = float(origin.y());
-    rh.ray.org_z[k] = float(origin.z());
-    rh.ray.dir_x[k] = float(dirs[k].x());
-    rh.ray.dir_y[k] = float(dirs[k].y());
-    rh.ray.dir_z[k] = float(dirs[k].z());
-    rh.ray.tnear[k] = 0.0f;
-    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-    rh.ray.mask[k] = 0xffffffffu;
-    rh.ray.flags[k] = 0;
-    rh.ray.time[k] = 0;
-    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    initRay(rh, k, origin, dirs[k]);
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -1,4 +1,5 @@
-# Tool-level tests: shell scripts run against the built tools.
+# Tool-level tests: shell scripts run against the built tools (common.bash is
+# their shared preamble, not a test).
 # fvp_add_script_test(<name>): tests/integration/<name>.sh with the build and
 # source folders as arguments.
 function(fvp_add_script_test name)

@@ -2,14 +2,7 @@
 # fvp-map end to end on a small simulated capture (exact disparities and
 # instance masks from fvp-sim-capture --truth): map files, octovis-compatible
 # coarse.bt, ROI voxels near the fruitlets, exit codes.
-set -euo pipefail
-BUILD=$1
-SOURCE=$2
-TOOLS=$BUILD/tools
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 "$TOOLS/fvp-map" --help | grep -q "coarse.bt" || fail "--help"
 set +e

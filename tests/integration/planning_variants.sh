@@ -2,14 +2,7 @@
 # fvp-run for all eight Table I variants on every topology x foliage scene
 # (72 runs), at a 6 s budget, half image scale and --compute-time fixed so
 # that CI stays short; then fvp-plan on the map one of them wrote.
-set -euo pipefail
-BUILD=$1
-SOURCE=$2
-TOOLS=$BUILD/tools
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-
-fail() { echo "planning_variants: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 # Usage errors exit 2, bad input exits 1.
 set +e

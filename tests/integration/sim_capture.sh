@@ -1,14 +1,7 @@
 #!/usr/bin/env bash
 # fvp-sim-scene and fvp-sim-capture end to end: determinism, the capture
 # folder layout, truth files, exit codes.
-set -euo pipefail
-BUILD=$1
-SOURCE=$2
-TOOLS=$BUILD/tools
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 # --help and bad usage.
 "$TOOLS/fvp-sim-scene" --help | grep -q topology || fail "scene --help"
