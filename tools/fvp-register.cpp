@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
         .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
         .option("bound", "0.01", "largest offset component, metres")
         .option("scale", "0.007", "arctan loss scale on the distance, metres")
-        .option("refine-scale", "0.002",
-                "scale of the refinement from that solution, metres (0: none)")
+        .option("refine-scale", "auto",
+                "scale of the second, narrower stage, metres (auto: 3x the median "
+                "distance of matched centroids, at least 0.002)")
+        .flag("no-refine", "the single stage at --scale (DESIGN.md)")
         .option("max-iterations", "200", "trust-region iterations")
         .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute centroids.csv even when it exists");
@@ -28,8 +30,9 @@ int main(int argc, char** argv) {
     options.centroids.use_attention = !args.has("no-attention");
     options.registration.bound = args.number("bound");
     options.registration.scale = args.number("scale");
-    options.registration.refine_scale = args.number("refine-scale");
-    options.registration.refine_scale = args.number("refine-scale");
+    options.registration.refine = !args.has("no-refine");
+    if (args.get("refine-scale") != "auto")
+      options.registration.refine_scale = args.number("refine-scale");
     options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
@@ -43,8 +46,10 @@ int main(int argc, char** argv) {
                                                               : fvp::ensureCentroids(ws, options);
           const fvp::RegistrationResult result = fvp::writeRegistrationStep(ws, options);
           std::cout << folder.string() << ": " << centroids.size() << " centroids in "
-                    << result.offsets.size() << " frames, fixed frame " << result.fixed_frame
-                    << ", cost " << result.initial_cost << " -> " << result.final_cost << " ("
+                    << result.offsets.size() << " frames, fixed frame " << result.fixed_frame;
+          if (result.refine_scale > 0)
+            std::cout << ", refined at " << result.refine_scale * 1e3 << " mm";
+          std::cout << ", cost " << result.initial_cost << " -> " << result.final_cost << " ("
                     << result.iterations << " iterations"
                     << (result.converged ? "" : ", not converged") << ")\n";
         });

@@ -13,7 +13,9 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   options.centroids.use_attention = !args.has("no-attention");
   options.registration.bound = args.number("bound");
   options.registration.scale = args.number("scale");
-  options.registration.refine_scale = args.number("refine-scale");
+  options.registration.refine = !args.has("no-refine");
+  if (args.get("refine-scale") != "auto")
+    options.registration.refine_scale = args.number("refine-scale");
   options.association.tau = args.number("tau");
   options.association.min_cluster = static_cast<int>(args.integer("min-views"));
   const std::string disparity = args.get("disparity");
@@ -56,8 +58,10 @@ int main(int argc, char** argv) {
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
         .option("bound", "0.01", "registration: largest offset component, metres")
         .option("scale", "0.007", "registration: arctan loss scale, metres")
-        .option("refine-scale", "0.002",
-                "registration: scale of the refinement from that solution, metres (0: none)")
+        .option("refine-scale", "auto",
+                "registration: scale of the second, narrower stage, metres (auto: 3x the median "
+                "distance of matched centroids, at least 0.002)")
+        .flag("no-refine", "registration: the single stage at --scale (DESIGN.md)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
         .flag("no-attention", "keep centroid points outside attention.yaml's region")

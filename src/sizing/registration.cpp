@@ -1,14 +1,23 @@
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/registration.hpp>
+#include <limits>
 #include <memory>
 #include <string>
 
 namespace fvp {
 
 namespace {
+
+// The automatic refinement scale: this many times the median distance between
+// matched centroids, and no narrower than kMinRefineScale. With centroid noise
+// sigma per axis, that median is ~2.2 sigma, so true pairs keep weights above
+// 0.9 at the narrow scale.
+constexpr double kRefineSpread = 3.0;
+constexpr double kMinRefineScale = 0.002;
 
 // Ceres stores Jacobians row-major.
 using RowMajor3Map = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
@@ -63,7 +72,8 @@ class FixedPairResidual final : public ceres::SizedCostFunction<3, 3> {
 void checkOptions(const RegistrationOptions& options) {
   if (!(options.bound > 0)) throw Error("registration: bound must be > 0");
   if (!(options.scale > 0)) throw Error("registration: scale must be > 0");
-  if (!(options.refine_scale >= 0)) throw Error("registration: refine_scale must be >= 0");
+  if (options.refine_scale && !(*options.refine_scale > 0))
+    throw Error("registration: refine_scale must be > 0");
   if (options.max_iterations < 1) throw Error("registration: max_iterations must be >= 1");
 }
 
@@ -109,14 +119,6 @@ ceres::Solver::Options solverOptions(const RegistrationOptions& options) {
   solver.num_threads = 1;
   solver.logging_type = ceres::SILENT;
   return solver;
-}
-
-// The refinement narrows the loss: at 7 mm a spurious centroid 1 cm from a
-// fruitlet still has weight rho'(s) ~ 0.2 and drags a frame with few true
-// detections by 1-2 mm; once the wide scale has found the basin, a narrow one
-// keeps only pairs that already agree.
-bool refines(const RegistrationOptions& options) {
-  return options.refine_scale > 0 && options.refine_scale < options.scale;
 }
 
 void solve(ceres::Problem& problem, const RegistrationOptions& options,
@@ -182,18 +184,49 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
   }
   if (parameters == 0) return result;
 
-  const double final_scale = refines(options) ? options.refine_scale : options.scale;
-  result.initial_cost = registrationCost(frames, t, final_scale);
   ceres::Solver::Summary summary;
   solve(problem, options, summary, result);
-  if (refines(options)) {
-    loss.Reset(new ceres::ArctanLoss(options.refine_scale * options.refine_scale),
-               ceres::TAKE_OWNERSHIP);
-    solve(problem, options, summary, result);
+  // The refinement narrows the loss: at 7 mm a spurious centroid 1 cm from a
+  // fruitlet still has weight rho'(s) ~ 0.2 and drags a frame with few true
+  // detections by 1-3 mm; once the wide scale has found the basin, a narrow
+  // one keeps only the pairs that already agree.
+  double final_scale = options.scale;
+  if (options.refine) {
+    const double narrow = options.refine_scale.value_or(refinementScale(frames, t, options.scale));
+    if (narrow < options.scale) {
+      final_scale = narrow;
+      loss.Reset(new ceres::ArctanLoss(narrow * narrow), ceres::TAKE_OWNERSHIP);
+      solve(problem, options, summary, result);
+      result.refine_scale = narrow;
+    }
   }
+  result.initial_cost = registrationCost(
+      frames, std::vector<Eigen::Vector3d>(frames.size(), Eigen::Vector3d::Zero()), final_scale);
   result.final_cost = summary.final_cost;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   return result;
+}
+
+double refinementScale(const std::vector<RegistrationFrame>& frames,
+                       const std::vector<Eigen::Vector3d>& offsets, double scale) {
+  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  std::vector<Eigen::Vector3d> shifts(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) shifts[i] = frames[i].rotation * offsets[i];
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (std::size_t j = 0; j < frames.size(); ++j) {
+      if (i == j || frames[j].centroids.empty()) continue;
+      for (const Eigen::Vector3d& c_i : frames[i].centroids) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector3d& c_j : frames[j].centroids)
+          best = std::min(best, ((c_i + shifts[i]) - (c_j + shifts[j])).norm());
+        if (best < scale) nearest.push_back(best);
+      }
+    }
+  if (nearest.empty()) return scale;
+  const auto middle = nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2);
+  std::nth_element(nearest.begin(), middle, nearest.end());
+  return std::clamp(kRefineSpread * *middle, kMinRefineScale, scale);
 }
 
 double registrationCost(const std::vector<RegistrationFrame>& frames,

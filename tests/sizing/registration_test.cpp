@@ -97,8 +97,8 @@ TEST(Registration, RecoversKnownOffsetsWithMissedAndSpuriousDetections) {
 // Spurious centroids anywhere in the Attention Region, some of them within
 // 1-1.5 cm of a fruitlet. At the 7 mm scale alone such a pair keeps a weight
 // of ~0.1-0.2 (rho'(s) = 1 / (1 + (s / s0^2)^2)) and pulls a frame with few
-// true detections by 1-2 mm (94.6% of frames within 0.5 mm over 40 seeds);
-// the 2 mm refinement removes that pull.
+// true detections by 1-3 mm (94.6% of frames within 0.5 mm over 40 seeds);
+// the narrow refinement removes that pull.
 TEST(Registration, RecoversKnownOffsetsWhenSpuriousDetectionsLieAnywhere) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const test::SyntheticCapture s = test::makeSyntheticCapture(seed);
@@ -122,31 +122,105 @@ TEST(Registration, RecoversKnownOffsetsWithHalfMillimetreCentroidNoise) {
   EXPECT_LT(errors[errors.size() * 9 / 10], 0.001);  // 90th percentile
 }
 
-// Both stages against a hand-written projected gradient descent of the same
-// objective, started the same way: 7 mm from zero, then 2 mm from there.
+// Centroids scattered by ~1.7 mm (1 mm per axis): a fixed 2 mm refinement
+// would down-weight true pairs and lose accuracy; the automatic scale widens
+// and the result is no worse than the single 7 mm stage.
+TEST(Registration, NoisyCentroidsWidenTheRefinement) {
+  test::SyntheticOptions noisy;
+  noisy.noise = 0.001;
+  RegistrationOptions single;
+  single.refine = false;
+  std::vector<double> refined, wide;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const test::SyntheticCapture s = test::makeSyntheticCapture(seed, noisy);
+    const RegistrationResult result = registerFrames(s.frames);
+    EXPECT_GT(result.refine_scale, 0.004) << "seed " << seed;
+    for (double e : frameErrors(s, result.offsets)) refined.push_back(e);
+    for (double e : frameErrors(s, registerFrames(s.frames, single).offsets)) wide.push_back(e);
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LE(median(refined), 1.05 * median(wide));
+}
+
+// The refinement scale by its definition, brute force: 3x the median distance
+// from each centroid to its nearest in every other frame (below 7 mm only),
+// clamped to [2 mm, 7 mm].
+double referenceRefineScale(const std::vector<RegistrationFrame>& frames,
+                            const std::vector<Eigen::Vector3d>& t) {
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (std::size_t j = 0; j < frames.size(); ++j) {
+      if (i == j || frames[j].centroids.empty()) continue;
+      for (const auto& ci : frames[i].centroids) {
+        std::vector<double> d;
+        for (const auto& cj : frames[j].centroids)
+          d.push_back((ci + frames[i].rotation * t[i] - cj - frames[j].rotation * t[j]).norm());
+        const double closest = *std::min_element(d.begin(), d.end());
+        if (closest < 0.007) nearest.push_back(closest);
+      }
+    }
+  std::sort(nearest.begin(), nearest.end());
+  return std::clamp(3 * nearest[nearest.size() / 2], 0.002, 0.007);
+}
+
+// Every stage setting against a hand-written projected gradient descent of
+// the same objective, started the same way: 7 mm from zero, then the narrow
+// scale from there.
 TEST(Registration, AgreesWithIndependentGradientDescent) {
   test::SyntheticOptions hard;  // packed fruitlets, spurious centroids anywhere
   hard.min_separation = 0.015;
-  for (std::uint64_t seed = 11; seed <= 14; ++seed) {
-    const test::SyntheticCapture s = test::makeSyntheticCapture(seed, hard);
-    const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
-    const GradientDescent narrow{s.frames, 0.002, 0.01, s.fixed_index};
-    RegistrationOptions single;
-    single.refine_scale = 0;
-    const std::vector<std::pair<RegistrationOptions, std::vector<Eigen::Vector3d>>> cases = {
-        {single, wide.solve()}, {RegistrationOptions{}, narrow.solve(wide.solve())}};
-    for (const auto& [options, reference] : cases) {
-      const RegistrationResult ceres = registerFrames(s.frames, options);
-      for (std::size_t i = 0; i < reference.size(); ++i)
-        EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001)
-            << "seed " << seed << " frame " << i << " refine " << options.refine_scale;
+  for (double noise : {0.0001, 0.0008}) {
+    hard.noise = noise;
+    for (std::uint64_t seed = 11; seed <= 13; ++seed) {
+      const test::SyntheticCapture s = test::makeSyntheticCapture(seed, hard);
+      const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
+      const std::vector<Eigen::Vector3d> first = wide.solve();
+      const double automatic = referenceRefineScale(s.frames, first);
+      RegistrationOptions single, fixed, defaults;
+      single.refine = false;
+      fixed.refine_scale = 0.003;
+      const std::vector<std::pair<RegistrationOptions, double>> cases = {
+          {single, 0.007}, {fixed, 0.003}, {defaults, automatic}};
+      for (const auto& [options, scale] : cases) {
+        const GradientDescent narrow{s.frames, scale, 0.01, s.fixed_index};
+        const std::vector<Eigen::Vector3d> reference = options.refine ? narrow.solve(first) : first;
+        const RegistrationResult ceres = registerFrames(s.frames, options);
+        EXPECT_NEAR(ceres.refine_scale, options.refine ? scale : 0, 1e-5) << "seed " << seed;
+        for (std::size_t i = 0; i < reference.size(); ++i)
+          EXPECT_LT((ceres.offsets[i] - reference[i]).norm(), 0.0001)
+              << "seed " << seed << " frame " << i << " scale " << scale;
+        // Same objective: the library's cost equals the hand-written one (at
+        // the library's own scale, which may differ from `scale` by 1e-5).
+        const double used = options.refine ? ceres.refine_scale : 0.007;
+        const GradientDescent same{s.frames, used, 0.01, s.fixed_index};
+        EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, used),
+                    same.cost(ceres.offsets, nullptr), 1e-15);
+        EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, used), ceres.final_cost, 1e-12);
+      }
     }
-    // Same objective: the library's cost equals the hand-written one.
-    const RegistrationResult ceres = registerFrames(s.frames);
-    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.002),
-                narrow.cost(ceres.offsets, nullptr), 1e-15);
-    EXPECT_NEAR(registrationCost(s.frames, ceres.offsets, 0.002), ceres.final_cost, 1e-12);
   }
+}
+
+// Known answers: three fruitlets seen by two frames, matched pairs 1 mm apart
+// (median 1 mm: 3 mm), 0.1 mm apart (2 mm, the floor), nothing within 7 mm.
+TEST(Registration, RefinementScaleFollowsTheMatchedDistances) {
+  const auto pair = [](double gap) {
+    RegistrationFrame a, b;
+    a.centroids = {{0, 0, 0}, {0.03, 0, 0}, {0, 0.03, 0}};
+    for (const auto& c : a.centroids) b.centroids.push_back(c + Eigen::Vector3d(0, 0, gap));
+    return std::vector<RegistrationFrame>{a, b};
+  };
+  const std::vector<Eigen::Vector3d> zero(2, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(refinementScale(pair(0.001), zero, 0.007), 0.003, 1e-12);
+  EXPECT_NEAR(refinementScale(pair(0.0001), zero, 0.007), 0.002, 1e-12);
+  EXPECT_NEAR(refinementScale(pair(0.008), zero, 0.007), 0.007, 1e-12);
+  // A 1 mm offset of the second frame's camera, undone: the pairs coincide.
+  std::vector<Eigen::Vector3d> undo = zero;
+  undo[1] = Eigen::Vector3d(0, 0, -0.001);
+  EXPECT_NEAR(refinementScale(pair(0.001), undo, 0.007), 0.002, 1e-12);
 }
 
 TEST(Registration, OffsetsStayWithinTheBound) {
@@ -195,7 +269,7 @@ TEST(Registration, RejectsBadOptions) {
   options.scale = 0;
   EXPECT_THROW(registerFrames({}, options), Error);
   options = {};
-  options.refine_scale = -1;
+  options.refine_scale = 0;
   EXPECT_THROW(registerFrames({}, options), Error);
   options = {};
   options.fixed_frame = 99;
@@ -223,27 +297,37 @@ TEST(DISABLED_RegistrationSweep, FramesWithinHalfAMillimetre) {
         Case{"fruitlets >= 2 cm apart, spurious anywhere", 0.02, 0, 0.2, 0.0001},
         Case{"fruitlets >= 1.5 cm apart, spurious anywhere", 0.015, 0, 0.2, 0.0001},
         Case{"fruitlets >= 2 cm apart, no spurious", 0.02, 0, 0, 0.0001},
-        Case{"spurious anywhere, 0.3 mm noise per axis", 0.02, 0, 0.2, 0.0003}}) {
+        Case{"spurious anywhere, 0.3 mm noise per axis", 0.02, 0, 0.2, 0.0003},
+        Case{"spurious anywhere, 0.6 mm noise per axis", 0.02, 0, 0.2, 0.0006},
+        Case{"spurious anywhere, 1 mm noise per axis", 0.02, 0, 0.2, 0.001}}) {
     test::SyntheticOptions options;
     options.min_separation = c.separation;
     options.spurious_clearance = c.clearance;
     options.spurious = c.spurious;
     options.noise = c.noise;
-    for (double refine : {0.0, 0.002}) {
+    struct Stage {
+      const char* name;
+      bool refine;
+      std::optional<double> scale;
+    };
+    for (const Stage& stage : {Stage{"7 mm only", false, {}}, Stage{"then 2 mm", true, 0.002},
+                               Stage{"then auto", true, {}}}) {
       RegistrationOptions registration;
-      registration.refine_scale = refine;
-      int frames = 0, within = 0;
-      double worst = 0;
+      registration.refine = stage.refine;
+      registration.refine_scale = stage.scale;
+      std::vector<double> errors;
       for (std::uint64_t seed = 1; seed <= 40; ++seed) {
         const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
-        for (double error : frameErrors(s, registerFrames(s.frames, registration).offsets)) {
-          ++frames;
-          within += error < 0.0005;
-          worst = std::max(worst, error);
-        }
+        for (double error : frameErrors(s, registerFrames(s.frames, registration).offsets))
+          errors.push_back(error);
       }
-      std::printf("%s, refine %.0f mm: %d/%d frames within 0.5 mm, worst %.3f mm\n", c.name,
-                  refine * 1e3, within, frames, worst * 1e3);
+      std::sort(errors.begin(), errors.end());
+      const auto within =
+          std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.0005; });
+      std::printf("%s, %s: %ld/%zu frames within 0.5 mm; median %.3f, 90%% %.3f, worst %.3f mm\n",
+                  c.name, stage.name, static_cast<long>(within), errors.size(),
+                  errors[errors.size() / 2] * 1e3, errors[errors.size() * 9 / 10] * 1e3,
+                  errors.back() * 1e3);
     }
   }
 }
@@ -256,9 +340,11 @@ TEST(DISABLED_RegistrationSweep, AgreementWithGradientDescent) {
     for (std::uint64_t seed = 11; seed <= 30; ++seed) {
       const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
       const RegistrationResult ceres = registerFrames(s.frames);
-      const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
+      const std::vector<Eigen::Vector3d> first =
+          GradientDescent{s.frames, 0.007, 0.01, s.fixed_index}.solve();
+      const double narrow = referenceRefineScale(s.frames, first);
       const std::vector<Eigen::Vector3d> reference =
-          GradientDescent{s.frames, 0.002, 0.01, s.fixed_index}.solve(wide.solve());
+          GradientDescent{s.frames, narrow, 0.01, s.fixed_index}.solve(first);
       for (std::size_t i = 0; i < reference.size(); ++i)
         worst = std::max(worst, (ceres.offsets[i] - reference[i]).norm());
     }

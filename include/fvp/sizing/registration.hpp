@@ -12,9 +12,10 @@
 // much farther than s0 contribute a constant and so do not pull. Each offset
 // component is bounded to [-bound, bound]; the frame with most centroids is
 // held at zero. Solved with Ceres's bounded trust-region minimiser, then
-// refined from that solution with the narrower refine_scale (0: no
-// refinement), which drops the residual pull of spurious centroids near a
-// fruitlet (DESIGN.md has the single 7 mm stage).
+// refined from that solution at a narrower scale, which drops the pull of
+// spurious centroids near a fruitlet (DESIGN.md has the single 7 mm stage).
+// The narrow scale follows the data (refinementScale): 2 mm for centroids
+// that agree to a fraction of a millimetre, wider for noisier ones.
 
 #include <Eigen/Core>
 #include <optional>
@@ -29,9 +30,10 @@ struct RegistrationFrame {
 };
 
 struct RegistrationOptions {
-  double bound = 0.01;          // |offset component| <= bound, metres
-  double scale = 0.007;         // s0 of rho, metres
-  double refine_scale = 0.002;  // s0 of the refinement stage; 0 or >= scale: none
+  double bound = 0.01;                 // |offset component| <= bound, metres
+  double scale = 0.007;                // s0 of rho, metres
+  bool refine = true;                  // the second, narrower stage
+  std::optional<double> refine_scale;  // its s0, metres; default: refinementScale()
   int max_iterations = 200;
   std::optional<int> fixed_frame;  // default: the frame with most centroids (lowest id on ties)
 };
@@ -42,6 +44,7 @@ struct RegistrationResult {
   double initial_cost = 0;               // the objective at zero offsets, at the last stage's scale
   double final_cost = 0;                 // ... and at the solution
   int iterations = 0;                    // over both stages
+  double refine_scale = 0;               // s0 of the refinement, metres (0: none)
   bool converged = false;
 };
 
@@ -53,6 +56,13 @@ int defaultFixedFrame(const std::vector<RegistrationFrame>& frames);
 /// fixed frame.
 RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
                                   const RegistrationOptions& options = {});
+
+/// The refinement's scale for offsets from the wide stage: 3x the median
+/// distance from each centroid to its nearest centroid in each other frame
+/// (pairs closer than `scale` only), clamped to [2 mm, scale]; `scale` when no
+/// pair is that close.
+double refinementScale(const std::vector<RegistrationFrame>& frames,
+                       const std::vector<Eigen::Vector3d>& offsets, double scale);
 
 /// The objective above at the given offsets (one per frame).
 double registrationCost(const std::vector<RegistrationFrame>& frames,
