@@ -1,0 +1,27 @@
+planner: fvp
+seed: 3139558999532161937
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.58949549999999995
+    y: -1.141756
+    z: 0.74657299999999993
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 68
+candidates: 8684
+attempts: 68
+budget_used_s: 119.98710286410633
+wall_s: 105.50322908299999
+stop_reason: budget
+initial_unknown_m3: 0.0008861940000000002
+final_unknown_m3: 0.000143046

@@ -1,0 +1,27 @@
+planner: rs
+seed: 3614861328350280220
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.52277800000000008
+    y: -1.0603543333333332
+    z: 1.1190796666666667
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 51
+candidates: 816
+attempts: 51
+budget_used_s: 118.99615420298854
+wall_s: 58.002072732999999
+stop_reason: budget
+initial_unknown_m3: 0.00090504000000000008
+final_unknown_m3: 3.4505999999999998e-05

@@ -1,0 +1,27 @@
+planner: rvp-hr
+seed: 3130681422306503102
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.13549333333333333
+    y: -1.1824661666666667
+    z: 0.993062
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 25
+candidates: 3193
+attempts: 24
+budget_used_s: 123.18971457003204
+wall_s: 108.357821133
+stop_reason: budget
+initial_unknown_m3: 0.00070823700000000002
+final_unknown_m3: 2.1168000000000001e-05

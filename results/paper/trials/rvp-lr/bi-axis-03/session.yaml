@@ -1,0 +1,27 @@
+planner: rvp-lr
+seed: 1862045248003229222
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.36312183333333331
+    y: -1.00979
+    z: 0.78977750000000002
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 47
+candidates: 6006
+attempts: 47
+budget_used_s: 119.66769513230982
+wall_s: 90.187091592000002
+stop_reason: budget
+initial_unknown_m3: 0.00089999999999999998
+final_unknown_m3: 7.0000000000000007e-06

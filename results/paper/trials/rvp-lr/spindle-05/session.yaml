@@ -1,0 +1,27 @@
+planner: rvp-lr
+seed: 1745612102576873999
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.029800199999999999
+    y: -1.1350992
+    z: 0.76699739999999994
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 46
+candidates: 5876
+attempts: 45
+budget_used_s: 120.1373223909894
+wall_s: 85.521511068999999
+stop_reason: budget
+initial_unknown_m3: 0.00089600000000000009
+final_unknown_m3: 0

@@ -1,0 +1,27 @@
+planner: sm-fvp-hr
+seed: 3614861328350280220
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.52277800000000008
+    y: -1.0603543333333332
+    z: 1.1190796666666667
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 34
+candidates: 4348
+attempts: 33
+budget_used_s: 121.3648473690655
+wall_s: 121.8657114
+stop_reason: budget
+initial_unknown_m3: 0.00090504000000000008
+final_unknown_m3: 8.7507000000000014e-05

@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 8219887152034293994
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.28547519999999998
+    y: -1.0124374
+    z: 0.86792720000000001
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 62
+candidates: 6127
+attempts: 61
+budget_used_s: 120.00671959988023
+wall_s: 84.577177547000005
+stop_reason: budget
+initial_unknown_m3: 0.00090200000000000002
+final_unknown_m3: 2.0000000000000003e-06
