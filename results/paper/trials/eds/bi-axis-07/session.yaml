@@ -1,0 +1,27 @@
+planner: eds
+seed: 4695352518291380930
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.13471550000000002
+    y: -1.2117019999999998
+    z: 0.89998725000000002
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 46
+candidates: 1140
+attempts: 48
+budget_used_s: 119.82588424683055
+wall_s: 57.059092083000003
+stop_reason: exhausted
+initial_unknown_m3: 0.00090433799999999997
+final_unknown_m3: 1.2636000000000002e-05

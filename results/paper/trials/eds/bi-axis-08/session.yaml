@@ -1,0 +1,27 @@
+planner: eds
+seed: 5345325737447236541
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.33453666666666665
+    y: -1.1756186666666666
+    z: 0.81469933333333344
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 47
+candidates: 1175
+attempts: 47
+budget_used_s: 119.16329774221188
+wall_s: 115.133597325
+stop_reason: budget
+initial_unknown_m3: 0.00090471600000000007
+final_unknown_m3: 1.9089e-05

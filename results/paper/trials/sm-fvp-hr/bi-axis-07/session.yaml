@@ -1,0 +1,27 @@
+planner: sm-fvp-hr
+seed: 4695352518291380930
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.13471550000000002
+    y: -1.2117019999999998
+    z: 0.89998725000000002
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 27
+candidates: 3447
+attempts: 26
+budget_used_s: 122.08033230876593
+wall_s: 125.448187887
+stop_reason: budget
+initial_unknown_m3: 0.00090433799999999997
+final_unknown_m3: 0.000129951

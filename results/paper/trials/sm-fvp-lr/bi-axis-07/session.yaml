@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 4695352518291380930
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.13471550000000002
+    y: -1.2117019999999998
+    z: 0.89998725000000002
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 48
+candidates: 4908
+attempts: 47
+budget_used_s: 120.36099929212101
+wall_s: 82.371733638999999
+stop_reason: budget
+initial_unknown_m3: 0.0009050000000000001
+final_unknown_m3: 0
