@@ -1,0 +1,27 @@
+planner: nag-fvp
+seed: 7800536042053774632
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.34951720000000003
+    y: -1.2493095999999999
+    z: 1.0387373999999998
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 45
+candidates: 5751
+attempts: 45
+budget_used_s: 118.56180412726268
+wall_s: 88.625307569
+stop_reason: budget
+initial_unknown_m3: 0.00090463499999999999
+final_unknown_m3: 3.5370000000000006e-06

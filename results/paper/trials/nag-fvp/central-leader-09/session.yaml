@@ -1,0 +1,27 @@
+planner: nag-fvp
+seed: 1372709516181876311
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.41352200000000006
+    y: -1.4430573999999998
+    z: 0.64305920000000005
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 43
+candidates: 5494
+attempts: 46
+budget_used_s: 117.98021413328375
+wall_s: 91.023347658000006
+stop_reason: budget
+initial_unknown_m3: 0.00090471600000000007
+final_unknown_m3: 1.8117e-05

@@ -1,0 +1,27 @@
+planner: sm-fvp-hr
+seed: 7800536042053774632
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.34951720000000003
+    y: -1.2493095999999999
+    z: 1.0387373999999998
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 32
+candidates: 4474
+attempts: 31
+budget_used_s: 120.48653858879968
+wall_s: 117.492532431
+stop_reason: budget
+initial_unknown_m3: 0.00090463499999999999
+final_unknown_m3: 5.5755000000000004e-05
