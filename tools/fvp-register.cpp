@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "registration_options.hpp"
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-register", [&] {
@@ -16,23 +17,14 @@ int main(int argc, char** argv) {
                         "solution at a narrower scale; the frame with most centroids held fixed.");
     args.positionals("CAPTURE...", 1, -1, "capture folders (poses, disparities, masks)")
         .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
-        .option("bound", "0.01", "largest offset component, metres")
-        .option("scale", "0.007", "arctan loss scale on the distance, metres")
-        .option("refine-scale", "auto",
-                "scale of the second, narrower stage, metres (auto: 3x the median "
-                "distance of matched centroids, at least 0.002)")
-        .flag("no-refine", "the single stage at --scale (DESIGN.md)")
         .option("max-iterations", "200", "trust-region iterations")
         .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute centroids.csv even when it exists");
+    fvp::cli::declareRegistrationOptions(args);
     args.parse(argc, argv);
     fvp::SizingOptions options;
     options.centroids.use_attention = !args.has("no-attention");
-    options.registration.bound = args.number("bound");
-    options.registration.scale = args.number("scale");
-    options.registration.refine = !args.has("no-refine");
-    if (args.get("refine-scale") != "auto")
-      options.registration.refine_scale = args.number("refine-scale");
+    fvp::cli::readRegistrationOptions(args, options.registration);
     options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;

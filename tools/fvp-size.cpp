@@ -5,17 +5,14 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "registration_options.hpp"
 
 namespace {
 
 fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   fvp::SizingOptions options;
   options.centroids.use_attention = !args.has("no-attention");
-  options.registration.bound = args.number("bound");
-  options.registration.scale = args.number("scale");
-  options.registration.refine = !args.has("no-refine");
-  if (args.get("refine-scale") != "auto")
-    options.registration.refine_scale = args.number("refine-scale");
+  fvp::cli::readRegistrationOptions(args, options.registration);
   options.association.tau = args.number("tau");
   options.association.min_cluster = static_cast<int>(args.integer("min-views"));
   const std::string disparity = args.get("disparity");
@@ -56,16 +53,11 @@ int main(int argc, char** argv) {
         .option("edge-px", "0.3", "added to both ellipse axes: the pixel-centre hull's inward bias")
         .option("min-fill", "0.9",
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
-        .option("bound", "0.01", "registration: largest offset component, metres")
-        .option("scale", "0.007", "registration: arctan loss scale, metres")
-        .option("refine-scale", "auto",
-                "registration: scale of the second, narrower stage, metres (auto: 3x the median "
-                "distance of matched centroids, at least 0.002)")
-        .flag("no-refine", "registration: the single stage at --scale (DESIGN.md)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
         .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute every earlier step even when its table exists");
+    fvp::cli::declareRegistrationOptions(args, "registration: ");
     args.parse(argc, argv);
     const fvp::SizingOptions options = parseOptions(args);
     const std::optional<std::filesystem::path> out =

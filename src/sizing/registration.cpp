@@ -190,18 +190,17 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
   // fruitlet still has weight rho'(s) ~ 0.2 and drags a frame with few true
   // detections by 1-3 mm; once the wide scale has found the basin, a narrow
   // one keeps only the pairs that already agree.
-  double final_scale = options.scale;
   if (options.refine) {
     const double narrow = options.refine_scale.value_or(refinementScale(frames, t, options.scale));
     if (narrow < options.scale) {
-      final_scale = narrow;
       loss.Reset(new ceres::ArctanLoss(narrow * narrow), ceres::TAKE_OWNERSHIP);
       solve(problem, options, summary, result);
       result.refine_scale = narrow;
     }
   }
+  const double last_scale = result.refine_scale > 0 ? result.refine_scale : options.scale;
   result.initial_cost = registrationCost(
-      frames, std::vector<Eigen::Vector3d>(frames.size(), Eigen::Vector3d::Zero()), final_scale);
+      frames, std::vector<Eigen::Vector3d>(frames.size(), Eigen::Vector3d::Zero()), last_scale);
   result.final_cost = summary.final_cost;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   return result;

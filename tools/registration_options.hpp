@@ -1,0 +1,32 @@
+#pragma once
+// The registration options of fvp-register and fvp-size: declared and read in
+// one place so the two tools cannot drift apart.
+
+#include <fvp/sizing/registration.hpp>
+#include <string>
+
+#include "cli.hpp"
+
+namespace fvp::cli {
+
+/// Declares --bound, --scale, --refine-scale and --no-refine; `topic`
+/// prefixes their help ("registration: " where a tool has other stages).
+inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "") {
+  return args.option("bound", "0.01", topic + "largest offset component, metres")
+      .option("scale", "0.007", topic + "arctan loss scale on the distance, metres")
+      .option("refine-scale", "auto",
+              topic +
+                  "scale of the second, narrower stage, metres (auto: 3x the median "
+                  "distance of matched centroids, at least 0.002)")
+      .flag("no-refine", topic + "the single stage at --scale (DESIGN.md)");
+}
+
+/// Reads what declareRegistrationOptions declared into `options`.
+inline void readRegistrationOptions(const Args& args, RegistrationOptions& options) {
+  options.bound = args.number("bound");
+  options.scale = args.number("scale");
+  options.refine = !args.has("no-refine");
+  if (args.get("refine-scale") != "auto") options.refine_scale = args.number("refine-scale");
+}
+
+}  // namespace fvp::cli
