@@ -5,6 +5,7 @@
 #include <iostream>
 #include <set>
 
+#include "centroid_options.hpp"
 #include "cli.hpp"
 
 int main(int argc, char** argv) {
@@ -18,11 +19,11 @@ int main(int argc, char** argv) {
     args.positionals("CAPTURE...", 1, -1, "capture folders")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
         .option("tau", "0.007", "edge distance threshold, metres")
-        .option("min-views", "3", "smallest cluster kept (nodes, at most one per frame)")
-        .flag("no-attention", "keep centroid points outside attention.yaml's region");
+        .option("min-views", "3", "smallest cluster kept (nodes, at most one per frame)");
+    fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     fvp::SizingOptions options;
-    options.centroids.use_attention = !args.has("no-attention");
+    fvp::cli::readCentroidOptions(args, options.centroids);
     options.association.tau = args.number("tau");
     options.association.min_cluster = static_cast<int>(args.integer("min-views"));
     const std::optional<std::filesystem::path> out =

@@ -4,6 +4,7 @@
 #include <fvp/sizing/pipeline.hpp>
 #include <iostream>
 
+#include "centroid_options.hpp"
 #include "cli.hpp"
 #include "registration_options.hpp"
 
@@ -14,16 +15,17 @@ int main(int argc, char** argv) {
                         "translation offset per frame in its camera frame that aligns all frames'\n"
                         "centroids (registration.csv): the all-pairs arctan-robust objective,\n"
                         "solved by Ceres's bounded trust-region method, then refined from that\n"
-                        "solution at a narrower scale; the frame with most centroids held fixed.");
+                        "solution at a narrower scale; the frame with most centroids held fixed,\n"
+                        "then reported from the mean frame (zero centroid-weighted mean shift).");
     args.positionals("CAPTURE...", 1, -1, "capture folders (poses, disparities, masks)")
         .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
         .option("max-iterations", "200", "trust-region iterations")
-        .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute centroids.csv even when it exists");
     fvp::cli::declareRegistrationOptions(args);
+    fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     fvp::SizingOptions options;
-    options.centroids.use_attention = !args.has("no-attention");
+    fvp::cli::readCentroidOptions(args, options.centroids);
     fvp::cli::readRegistrationOptions(args, options.registration);
     options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
     const std::optional<std::filesystem::path> out =

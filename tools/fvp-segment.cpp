@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
         "nearest palette colour in HSV within the threshold; one colour's pixels are split into\n"
         "instances by DBSCAN on their 3D points (needs disparities/); small masks are dropped.\n"
         "With --centroids, also writes centroids.csv: the mean 3D point of each mask (inside\n"
-        "attention.yaml's sphere when present). On real data put the detector's masks in masks/\n"
-        "and run with --centroids-only.");
+        "attention.yaml's sphere when present), moved 2r/3 back along its viewing ray to the\n"
+        "fruitlet's centre. On real data put the detector's masks in masks/ and run with\n"
+        "--centroids-only.");
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .option("hsv-threshold", "0.15", "max HSV distance to a palette colour")
         .option("value-weight", "0.25", "weight of brightness in the HSV distance")

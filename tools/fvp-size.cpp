@@ -4,6 +4,7 @@
 #include <fvp/sizing/pipeline.hpp>
 #include <iostream>
 
+#include "centroid_options.hpp"
 #include "cli.hpp"
 #include "registration_options.hpp"
 
@@ -11,7 +12,7 @@ namespace {
 
 fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   fvp::SizingOptions options;
-  options.centroids.use_attention = !args.has("no-attention");
+  fvp::cli::readCentroidOptions(args, options.centroids);
   fvp::cli::readRegistrationOptions(args, options.registration);
   options.association.tau = args.number("tau");
   options.association.min_cluster = static_cast<int>(args.integer("min-views"));
@@ -55,9 +56,9 @@ int main(int argc, char** argv) {
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
-        .flag("no-attention", "keep centroid points outside attention.yaml's region")
         .flag("redo", "recompute every earlier step even when its table exists");
     fvp::cli::declareRegistrationOptions(args, "registration: ");
+    fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     const fvp::SizingOptions options = parseOptions(args);
     const std::optional<std::filesystem::path> out =

@@ -9,7 +9,7 @@
 
 namespace fvp::cli {
 
-/// Declares --bound, --scale, --refine-scale and --no-refine; `topic`
+/// Declares --bound, --scale, --refine-scale, --no-refine and --fixed-frame; `topic`
 /// prefixes their help ("registration: " where a tool has other stages).
 inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "") {
   return args.option("bound", "0.01", topic + "largest offset component, metres")
@@ -18,7 +18,10 @@ inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "
               topic +
                   "scale of the second, narrower stage, metres (auto: 3x the median "
                   "distance of matched centroids, at least 0.002)")
-      .flag("no-refine", topic + "the single stage at --scale (DESIGN.md)");
+      .flag("no-refine", topic + "the single stage at --scale (DESIGN.md)")
+      .flag("fixed-frame", topic +
+                               "offsets with the fixed frame at zero (DESIGN.md), not from the "
+                               "mean frame");
 }
 
 /// Reads what declareRegistrationOptions declared into `options`.
@@ -27,6 +30,7 @@ inline void readRegistrationOptions(const Args& args, RegistrationOptions& optio
   options.scale = args.number("scale");
   options.refine = !args.has("no-refine");
   if (args.get("refine-scale") != "auto") options.refine_scale = args.number("refine-scale");
+  options.mean_frame = !args.has("fixed-frame");
 }
 
 }  // namespace fvp::cli

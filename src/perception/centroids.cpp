@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
@@ -41,6 +42,44 @@ double medianDepth(const std::vector<Eigen::Vector3d>& points) {
   return *middle;
 }
 
+// Pixel count and spread of a mask label, over all its pixels (with or
+// without disparity): the fruitlet's image radius for surface_to_centre.
+struct MaskSpread {
+  int pixels = 0;
+  double su = 0, sv = 0, suu = 0, svv = 0;
+
+  void add(int u, int v) {
+    ++pixels;
+    su += u;
+    sv += v;
+    suu += static_cast<double>(u) * u;
+    svv += static_cast<double>(v) * v;
+  }
+  // A uniform disc of radius R has mean squared distance R^2/2 from its centre.
+  double radiusPx() const {
+    const double mu = su / pixels, mv = sv / pixels;
+    return std::sqrt(std::max(0.0, 2 * (suu / pixels - mu * mu + svv / pixels - mv * mv)));
+  }
+};
+
+std::map<int, MaskSpread> spreadByLabel(const cv::Mat& mask) {
+  std::map<int, MaskSpread> spread;
+  for (int v = 0; v < mask.rows; ++v) {
+    const std::uint16_t* labels = mask.ptr<std::uint16_t>(v);
+    for (int u = 0; u < mask.cols; ++u)
+      if (labels[u]) spread[labels[u]].add(u, v);
+  }
+  return spread;
+}
+
+// From the mean of the visible surface (camera frame) to the centre of a
+// sphere of that image radius: 2r/3 farther along the viewing ray.
+Eigen::Vector3d surfaceToCentre(const Eigen::Vector3d& surface_mean, double radius_px,
+                                const StereoCamera& camera) {
+  const double radius = radius_px * surface_mean.z() / camera.fx();
+  return surface_mean + (2.0 / 3.0) * radius * surface_mean.normalized();
+}
+
 }  // namespace
 
 std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, const cv::Mat& mask,
@@ -56,31 +95,27 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
   }
   if (mask.type() != CV_16UC1 || mask.size() != disparity.size())
     throw Error("centroids: mask must be CV_16UC1 or CV_8UC1 of the disparity's size");
-  std::map<int, int> pixels;
-  for (int v = 0; v < mask.rows; ++v) {
-    const std::uint16_t* labels = mask.ptr<std::uint16_t>(v);
-    for (int u = 0; u < mask.cols; ++u)
-      if (labels[u]) ++pixels[labels[u]];
-  }
+  std::map<int, MaskSpread> spread = spreadByLabel(mask);
   std::vector<DetectionCentroid> centroids;
   for (const auto& [label, points] : pointsByLabel(disparity, mask, camera, options)) {
     if (static_cast<int>(points.size()) < options.min_points ||
-        points.size() < options.min_valid_fraction * pixels[label])
+        points.size() < options.min_valid_fraction * spread[label].pixels)
       continue;
     const double median = medianDepth(points);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();  // camera frame
     int count = 0;
     for (const auto& p : points) {
       if (options.max_depth_deviation >= 0 &&
           std::abs(p.z() - median) > options.max_depth_deviation)
         continue;
-      const Eigen::Vector3d world = camera_pose * p;
-      if (attention && !attention->contains(world)) continue;
-      sum += world;
+      if (attention && !attention->contains(camera_pose * p)) continue;
+      sum += p;
       ++count;
     }
     if (count == 0) continue;
-    centroids.push_back({label, sum / count, count});
+    Eigen::Vector3d mean = sum / count;
+    if (options.surface_to_centre) mean = surfaceToCentre(mean, spread[label].radiusPx(), camera);
+    centroids.push_back({label, camera_pose * mean, count});
   }
   return centroids;
 }

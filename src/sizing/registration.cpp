@@ -203,7 +203,25 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
       frames, std::vector<Eigen::Vector3d>(frames.size(), Eigen::Vector3d::Zero()), last_scale);
   result.final_cost = summary.final_cost;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (options.mean_frame) result.offsets = meanFrameOffsets(frames, result.offsets);
   return result;
+}
+
+std::vector<Eigen::Vector3d> meanFrameOffsets(const std::vector<RegistrationFrame>& frames,
+                                              const std::vector<Eigen::Vector3d>& offsets) {
+  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  std::size_t centroids = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    weighted += static_cast<double>(frames[i].centroids.size()) * (frames[i].rotation * offsets[i]);
+    centroids += frames[i].centroids.size();
+  }
+  if (centroids == 0) return offsets;
+  const Eigen::Vector3d mean_shift = weighted / static_cast<double>(centroids);
+  std::vector<Eigen::Vector3d> moved(offsets.size());
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    moved[i] = offsets[i] - frames[i].rotation.transpose() * mean_shift;
+  return moved;
 }
 
 double refinementScale(const std::vector<RegistrationFrame>& frames,

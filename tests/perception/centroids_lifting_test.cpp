@@ -8,6 +8,13 @@
 namespace fvp {
 namespace {
 
+// Flat patches have no depth to move through: the plain mean of their points.
+CentroidOptions plainMean() {
+  CentroidOptions options;
+  options.surface_to_centre = false;
+  return options;
+}
+
 // A fronto-parallel square patch at depth z: its centroid is the unprojected
 // centre of the patch's pixels, moved by the pose.
 TEST(CentroidLifting, MeanOfValidPointsInTheWorldFrame) {
@@ -24,7 +31,7 @@ TEST(CentroidLifting, MeanOfValidPointsInTheWorldFrame) {
   Pose pose = Pose::Identity();
   pose.translate(Eigen::Vector3d(1, 2, 3));
   pose.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
-  const auto centroids = detectionCentroids(disparity, labels, pose, camera);
+  const auto centroids = detectionCentroids(disparity, labels, pose, camera, {}, plainMean());
   ASSERT_EQ(centroids.size(), 1u);
   EXPECT_EQ(centroids[0].detection, 1);
   EXPECT_EQ(centroids[0].points, 54);
@@ -42,13 +49,15 @@ TEST(CentroidLifting, AttentionRegionKeepsOnlyInsidePoints) {
   AttentionRegion region;
   region.center = {0.02, 0, 0.5};
   region.radius = 0.0101;
-  const auto centroids = detectionCentroids(disparity, labels, Pose::Identity(), camera, region);
+  const auto centroids =
+      detectionCentroids(disparity, labels, Pose::Identity(), camera, region, plainMean());
   ASSERT_EQ(centroids.size(), 1u);
   // x = (col - 50) * 0.5 / 500 in [0.0099, 0.0301]: columns 60..80 (21 pixels).
   EXPECT_EQ(centroids[0].points, 21);
   EXPECT_NEAR(centroids[0].position.x(), 0.02, 1e-12);
   region.center = {1, 1, 1};
-  EXPECT_TRUE(detectionCentroids(disparity, labels, Pose::Identity(), camera, region).empty());
+  EXPECT_TRUE(
+      detectionCentroids(disparity, labels, Pose::Identity(), camera, region, plainMean()).empty());
 }
 
 TEST(CentroidLifting, RejectsMismatchedImages) {

@@ -257,7 +257,10 @@ void evaluateFrame(const CaptureFolder& capture, FrameId id, const TrueScene& sc
       ++totals.valid_fruitlet_pixels;
       totals.disparity_error.push_back(std::abs(d - true_disparity.at<float>(v, u)));
     }
-  CentroidOptions raw;  // predicted centroids exactly as the pipeline computes them
+  // Predicted centroids as the pipeline computes them, but left on the visible
+  // surface: compared with the true visible surface's mean below.
+  CentroidOptions raw;
+  raw.surface_to_centre = false;
   const auto predicted = detectionCentroids(disparity, labels, pose, camera, std::nullopt, raw);
   for (const TrueFruitlet& f : scene.fruitlets) {
     const cv::Mat region = instances == f.id + 1;

@@ -66,16 +66,26 @@ struct GradientDescent {
 };
 
 // Error of each frame with at least one true detection (a frame seeing no
-// fruitlet has no information about its offset and keeps zero).
+// fruitlet has no information about its offset), relative to the fixed
+// frame as the truth is: the same in the fixed and the mean frame.
 std::vector<double> frameErrors(const test::SyntheticCapture& s,
                                 const std::vector<Eigen::Vector3d>& offsets) {
+  const Eigen::Vector3d fixed_shift = s.frames[s.fixed_index].rotation * offsets[s.fixed_index];
   std::vector<double> errors;
   for (std::size_t i = 0; i < offsets.size(); ++i) {
     const auto& truth = s.truth_of[i];
     if (std::none_of(truth.begin(), truth.end(), [](int t) { return t >= 0; })) continue;
-    errors.push_back((offsets[i] + s.true_shift[i]).norm());
+    const Eigen::Vector3d relative = offsets[i] - s.frames[i].rotation.transpose() * fixed_shift;
+    errors.push_back((relative + s.true_shift[i]).norm());
   }
   return errors;
+}
+
+// The solver's own frame: the fixed frame's offset is zero.
+RegistrationOptions fixedFrame() {
+  RegistrationOptions options;
+  options.mean_frame = false;
+  return options;
 }
 
 // 5 fruitlets >= 2 cm apart, 12 frames with offsets up to 1 cm, 30% missed
@@ -88,7 +98,7 @@ TEST(Registration, RecoversKnownOffsetsWithMissedAndSpuriousDetections) {
     const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
     const RegistrationResult result = registerFrames(s.frames);
     EXPECT_EQ(result.fixed_frame, s.frames[s.fixed_index].frame);
-    EXPECT_TRUE(result.offsets[s.fixed_index].isZero());
+    EXPECT_TRUE(registerFrames(s.frames, fixedFrame()).offsets[s.fixed_index].isZero());
     EXPECT_LT(result.final_cost, result.initial_cost);
     for (double error : frameErrors(s, result.offsets)) EXPECT_LT(error, 0.0005) << "seed " << seed;
   }
@@ -179,7 +189,7 @@ TEST(Registration, AgreesWithIndependentGradientDescent) {
       const GradientDescent wide{s.frames, 0.007, 0.01, s.fixed_index};
       const std::vector<Eigen::Vector3d> first = wide.solve();
       const double automatic = referenceRefineScale(s.frames, first);
-      RegistrationOptions single, fixed, defaults;
+      RegistrationOptions single = fixedFrame(), fixed = fixedFrame(), defaults = fixedFrame();
       single.refine = false;
       fixed.refine_scale = 0.003;
       const std::vector<std::pair<RegistrationOptions, double>> cases = {
@@ -227,7 +237,7 @@ TEST(Registration, OffsetsStayWithinTheBound) {
   test::SyntheticOptions options;
   options.max_offset = 0.02;  // some true offsets beyond a 5 mm bound
   const test::SyntheticCapture s = test::makeSyntheticCapture(21, options);
-  RegistrationOptions bounded;
+  RegistrationOptions bounded = fixedFrame();  // the bound holds in the solve's frame
   bounded.bound = 0.005;
   const RegistrationResult result = registerFrames(s.frames, bounded);
   for (const auto& t : result.offsets) EXPECT_LE(t.cwiseAbs().maxCoeff(), 0.005 + 1e-12);
@@ -260,8 +270,35 @@ TEST(Registration, PureTranslationIsUndoneExactly) {
   b.centroids.push_back({0.1, 0.1, 0.1});  // b has most centroids: it is fixed
   const RegistrationResult result = registerFrames({a, b});
   EXPECT_EQ(result.fixed_frame, 1);
-  EXPECT_NEAR((a.rotation * result.offsets[0] - rotation * Eigen::Vector3d(0.004, 0, 0)).norm(), 0,
-              1e-6);
+  const Eigen::Vector3d relative = a.rotation * result.offsets[0] - rotation * result.offsets[1];
+  EXPECT_NEAR((relative - rotation * Eigen::Vector3d(0.004, 0, 0)).norm(), 0, 1e-6);
+}
+
+// Known answer: without noise or spurious detections, a registered true
+// centroid in the mean frame is its fruitlet plus the mean of the frames'
+// displacements R_i e_i, weighted by their centroid counts.
+TEST(Registration, MeanFrameHoldsTheCentroidWeightedMeanDisplacement) {
+  test::SyntheticOptions clean;
+  clean.spurious = 0;
+  clean.noise = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const test::SyntheticCapture s = test::makeSyntheticCapture(seed, clean);
+    Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+    double centroids = 0;
+    for (std::size_t i = 0; i < s.frames.size(); ++i) {
+      displacement += s.frames[i].centroids.size() * (s.frames[i].rotation * s.true_shift[i]);
+      centroids += s.frames[i].centroids.size();
+    }
+    displacement /= centroids;
+    const RegistrationResult result = registerFrames(s.frames);
+    for (std::size_t i = 0; i < s.frames.size(); ++i)
+      for (std::size_t c = 0; c < s.frames[i].centroids.size(); ++c) {
+        const Eigen::Vector3d registered =
+            s.frames[i].centroids[c] + s.frames[i].rotation * result.offsets[i];
+        const Eigen::Vector3d expected = s.fruitlets[s.truth_of[i][c]] + displacement;
+        EXPECT_LT((registered - expected).norm(), 1e-5) << "seed " << seed << " frame " << i;
+      }
+  }
 }
 
 TEST(Registration, RejectsBadOptions) {
@@ -339,7 +376,7 @@ TEST(DISABLED_RegistrationSweep, AgreementWithGradientDescent) {
     double worst = 0;
     for (std::uint64_t seed = 11; seed <= 30; ++seed) {
       const test::SyntheticCapture s = test::makeSyntheticCapture(seed, options);
-      const RegistrationResult ceres = registerFrames(s.frames);
+      const RegistrationResult ceres = registerFrames(s.frames, fixedFrame());
       const std::vector<Eigen::Vector3d> first =
           GradientDescent{s.frames, 0.007, 0.01, s.fixed_index}.solve();
       const double narrow = referenceRefineScale(s.frames, first);

@@ -1,8 +1,9 @@
 #pragma once
 // Fruitlet centroids (DESIGN.md section 3 "Centroids"): the mean of a
 // detection's valid 3D points (world frame), keeping only points inside the
-// Attention Region when one is given. Both the target-cluster extraction and
-// sizing (centroids.csv) use these.
+// Attention Region when one is given, then moved from the visible surface to
+// the fruitlet's centre (see CentroidOptions::surface_to_centre). Both the
+// target-cluster extraction and sizing (centroids.csv) use these.
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
@@ -34,6 +35,15 @@ struct CentroidOptions {
   /// (on simulator captures such detections lay 8-17 cm from their fruitlet).
   int min_points = 20;
   double min_valid_fraction = 0.3;
+  /// The mean of the visible points lies in front of the fruitlet's centre:
+  /// for a sphere of radius r sampled on the pixel grid, the visible surface
+  /// is a near-hemisphere whose mean depth is 2r/3 short of the centre. So the
+  /// mean is moved 2r/3 away from the camera along its viewing ray, with r
+  /// from the mask's spread (a disc of radius R has mean squared pixel
+  /// distance R^2/2 from its centre). Without it, the positions of a fruitlet
+  /// seen from one side are off by ~3 mm toward the cameras (DESIGN.md keeps
+  /// the plain mean: false).
+  bool surface_to_centre = true;
 };
 
 struct DetectionCentroid {

@@ -11,11 +11,13 @@
 // ArctanLoss(s0^2)): pairs much closer than s0 count as least squares, pairs
 // much farther than s0 contribute a constant and so do not pull. Each offset
 // component is bounded to [-bound, bound]; the frame with most centroids is
-// held at zero. Solved with Ceres's bounded trust-region minimiser, then
+// held at zero during the solve. Solved with Ceres's bounded trust-region minimiser, then
 // refined from that solution at a narrower scale, which drops the pull of
 // spurious centroids near a fruitlet (DESIGN.md has the single 7 mm stage).
 // The narrow scale follows the data (refinementScale): 2 mm for centroids
-// that agree to a fraction of a millimetre, wider for noisier ones.
+// that agree to a fraction of a millimetre, wider for noisier ones. The
+// offsets are then reported from the mean frame (meanFrameOffsets), not the
+// fixed one (DESIGN.md).
 
 #include <Eigen/Core>
 #include <optional>
@@ -36,11 +38,12 @@ struct RegistrationOptions {
   std::optional<double> refine_scale;  // its s0, metres; default: refinementScale()
   int max_iterations = 200;
   std::optional<int> fixed_frame;  // default: the frame with most centroids (lowest id on ties)
+  bool mean_frame = true;          // report meanFrameOffsets (false: the fixed frame stays zero)
 };
 
 struct RegistrationResult {
   std::vector<Eigen::Vector3d> offsets;  // per input frame, camera frame, metres
-  int fixed_frame = -1;                  // frame id held at zero (-1: no frames)
+  int fixed_frame = -1;                  // frame id held at zero in the solve (-1: no frames)
   double initial_cost = 0;               // the objective at zero offsets, at the last stage's scale
   double final_cost = 0;                 // ... and at the solution
   int iterations = 0;                    // over both stages
@@ -63,6 +66,15 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
 /// pair is that close.
 double refinementScale(const std::vector<RegistrationFrame>& frames,
                        const std::vector<Eigen::Vector3d>& offsets, double scale);
+
+/// The same alignment seen from the mean frame: every offset moved by one
+/// common world translation so that the centroid-weighted mean of the world
+/// shifts R_i t_i is zero. The objective sees only differences of shifts and
+/// does not change. Registered positions become a fruitlet's mean position
+/// over the frames rather than its position in the fixed frame, which carries
+/// that frame's wind displacement (3-5 mm, up to 1 cm in the simulator).
+std::vector<Eigen::Vector3d> meanFrameOffsets(const std::vector<RegistrationFrame>& frames,
+                                              const std::vector<Eigen::Vector3d>& offsets);
 
 /// The objective above at the given offsets (one per frame).
 double registrationCost(const std::vector<RegistrationFrame>& frames,
