@@ -93,8 +93,11 @@ capture("b", [(-0.025, -0.02, 0.3, 12.0), (0.025, -0.02, 0.3, 9.0), (0.0, 0.025,
 PY
 
 # fvp-register on both folders: offsets undone (frame 0, unshifted, has most
-# detections with its spurious one, so it is the fixed frame).
-"$tools/fvp-register" "$work/a" "$work/b" > "$work/register.txt"
+# detections with its spurious one, so it is the fixed frame). The discs are
+# flat: their centroids stay on the surface, which is their centre. Offsets
+# are reported from the mean frame: compared relative to frame 0's (the
+# cameras are not rotated).
+"$tools/fvp-register" --surface-centroids "$work/a" "$work/b" > "$work/register.txt"
 grep -q "a: " "$work/register.txt" && grep -q "b: " "$work/register.txt"
 python3 - "$work" <<'PY'
 import csv, os, sys
@@ -104,7 +107,8 @@ for name in ("a", "b"):
     want = {int(r["frame"]): r for r in csv.DictReader(open(os.path.join(folder, "offsets.csv")))}
     assert sorted(got) == sorted(want), (name, sorted(got))
     for frame in want:
-        err = max(abs(float(got[frame][k]) - float(want[frame][k])) for k in ("dx", "dy", "dz"))
+        err = max(abs(float(got[frame][k]) - float(got[0][k]) - float(want[frame][k]))
+                  for k in ("dx", "dy", "dz"))
         assert err < 0.0005, f"{name} frame {frame}: offset error {err} m"
     rows = list(csv.DictReader(open(os.path.join(folder, "centroids.csv"))))
     assert len(rows) == {"a": 12, "b": 16}[name], (name, len(rows))
@@ -139,7 +143,8 @@ for name in a b; do
   cp -r "$work/$name" "$work/fresh/$name"
   rm "$work/fresh/$name/"{centroids,registration,associations,ellipses,sizes}.csv "$work/fresh/$name/metrics.json" "$work/fresh/$name/sizes.svg"
 done
-"$tools/fvp-size" --out "$work/out" --disparity max --final median "$work/fresh/a" "$work/fresh/b" > /dev/null
+"$tools/fvp-size" --out "$work/out" --disparity max --final median --surface-centroids \
+  "$work/fresh/a" "$work/fresh/b" > /dev/null
 for name in a b; do
   for table in centroids registration associations ellipses sizes; do
     test -s "$work/out/$name/$table.csv" || { echo "missing $work/out/$name/$table.csv"; exit 1; }

@@ -121,7 +121,9 @@ TEST(TargetCluster, ChoosesTheClusterNearTheTag) {
   Pose camera_pose = Pose::Identity();
   camera_pose.translation() = Eigen::Vector3d(0.2, -0.4, 1.0);
   camera_pose.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const TargetResult result = findTarget(s.left, s.disparity, s.mask, camera_pose, s.camera);
+  TargetOptions flat;  // flat discs: their centroids are not moved back to a centre
+  flat.centroids.surface_to_centre = false;
+  const TargetResult result = findTarget(s.left, s.disparity, s.mask, camera_pose, s.camera, flat);
   EXPECT_EQ(result.tag.id, 5);
   ASSERT_EQ(result.fruitlets.size(), 7u);
   ASSERT_EQ(result.clusters.centres.size(), 2u);
@@ -138,7 +140,7 @@ TEST(TargetCluster, ChoosesTheClusterNearTheTag) {
   for (const auto& p : s.far_from_tag) EXPECT_FALSE(result.region.contains(camera_pose * p));
 
   const AttentionRegion region =
-      extractAttentionRegion(s.left, s.disparity, s.mask, camera_pose, s.camera);
+      extractAttentionRegion(s.left, s.disparity, s.mask, camera_pose, s.camera, flat);
   EXPECT_TRUE(region.center.isApprox(result.region.center));
   const cv::Mat preview = drawTargetPreview(s.left, s.mask, camera_pose, s.camera, result);
   EXPECT_EQ(preview.size(), s.left.size());

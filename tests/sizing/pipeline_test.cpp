@@ -70,7 +70,8 @@ TEST(Pipeline, CentroidsAndRegistrationOfACaptureFolder) {
     folder.writeDisparity(frame, disparity);
   }
   const SizingWorkspace ws(folder.root());
-  const SizingOptions options;
+  SizingOptions options;  // a flat disc: its centroid is its centre
+  options.centroids.surface_to_centre = false;
   const std::vector<CentroidRow> centroids = ensureCentroids(ws, options);
   ASSERT_EQ(centroids.size(), 2u);
   for (const CentroidRow& c : centroids) EXPECT_LT((c.position - disc).norm(), 2e-4);
