@@ -7,23 +7,39 @@
 #include <fvp/sizing/pipeline.hpp>
 #include <fvp/sizing/size_plot.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli.hpp"
 
 namespace {
 
-// One line per true fruitlet: its caliper size and the size it was given.
+// One line per true fruitlet: its caliper size, the size it was given and how
+// far the sized position is from its centre.
 void printMatches(const fvp::GroundTruth& truth, const fvp::Evaluation& evaluation) {
-  std::printf("  %8s %8s %9s %8s\n", "fruitlet", "true mm", "sized mm", "error");
+  std::printf("  %8s %8s %9s %8s %10s\n", "fruitlet", "true mm", "sized mm", "error", "centre mm");
   for (const fvp::FruitletTruth& t : truth.fruitlets) {
     const auto match = std::find_if(evaluation.matches.begin(), evaluation.matches.end(),
                                     [&](const fvp::SizeMatch& m) { return m.truth_id == t.id; });
     if (match == evaluation.matches.end())
       std::printf("  %8d %8.2f %9s\n", t.id, t.diameter_mm, "missed");
     else
-      std::printf("  %8d %8.2f %9.2f %+8.2f\n", t.id, t.diameter_mm, match->predicted_mm,
-                  match->predicted_mm - t.diameter_mm);
+      std::printf("  %8d %8.2f %9.2f %+8.2f %10.2f\n", t.id, t.diameter_mm, match->predicted_mm,
+                  match->predicted_mm - t.diameter_mm, 1e3 * match->distance);
   }
+}
+
+// How well the matched fruitlets are located: median and largest distance
+// from a sized position to its true centre.
+std::string describeCentres(const fvp::Evaluation& evaluation) {
+  std::vector<double> mm;
+  for (const fvp::SizeMatch& m : evaluation.matches) mm.push_back(1e3 * m.distance);
+  if (mm.empty()) return "no matches";
+  std::sort(mm.begin(), mm.end());
+  char text[96];
+  std::snprintf(text, sizeof text, "matched centres %.2f mm from the truth (median), %.2f mm worst",
+                mm[mm.size() / 2], mm.back());
+  return text;
 }
 
 }  // namespace
@@ -61,12 +77,16 @@ int main(int argc, char** argv) {
           evaluations.push_back(fvp::writeEvaluationStep(ws, truth, match));
           std::cout << folder.string() << ": "
                     << fvp::describeMetrics(fvp::metricsOf(evaluations.back())) << "\n";
-          if (args.has("list")) printMatches(truth, evaluations.back());
+          if (args.has("list")) {
+            printMatches(truth, evaluations.back());
+            std::cout << "  " << describeCentres(evaluations.back()) << "\n";
+          }
         });
     if (folders.size() > 1 || args.has("pooled")) {
       const fvp::Evaluation pooled = fvp::poolEvaluations(evaluations);
       std::cout << "pooled over " << evaluations.size()
-                << " captures: " << fvp::describeMetrics(fvp::metricsOf(pooled)) << "\n";
+                << " captures: " << fvp::describeMetrics(fvp::metricsOf(pooled)) << "\n  "
+                << describeCentres(pooled) << "\n";
       if (args.has("pooled")) {
         const std::filesystem::path dir = args.get("pooled");
         fvp::writeMetrics(dir / "metrics.json", fvp::metricsOf(pooled));

@@ -126,6 +126,9 @@ for name in a b; do
 done
 "$tools/fvp-eval" "$work/a" "$work/b" | tee "$work/eval.txt"
 grep -q "pooled over 2 captures: MP 100.0%" "$work/eval.txt"
+# The discs' registered centroids are their true centres (offsets undone).
+centre_mm=$(sed -n 's/.*matched centres \([0-9.]*\) mm from the truth.*/\1/p' "$work/eval.txt")
+python3 -c "import sys; assert float(sys.argv[1]) < 0.5, sys.argv[1]" "$centre_mm"
 python3 - "$work" <<'PY'
 import json, os, sys
 for name, gt in (("a", 3), ("b", 4)):
