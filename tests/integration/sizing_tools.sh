@@ -94,10 +94,10 @@ PY
 
 # fvp-register on both folders: offsets undone (frame 0, unshifted, has most
 # detections with its spurious one, so it is the fixed frame). The discs are
-# flat: their centroids stay on the surface, which is their centre. Offsets
-# are reported from the mean frame: compared relative to frame 0's (the
-# cameras are not rotated).
-"$tools/fvp-register" --surface-centroids "$work/a" "$work/b" > "$work/register.txt"
+# flat: their centroids stay on the surface, which is their centre. The truth
+# is in frame 0's camera, so offsets are kept in the fixed frame (the mean
+# frame would move every position by the frames' mean shift, ~1 mm here).
+"$tools/fvp-register" --surface-centroids --fixed-frame "$work/a" "$work/b" > "$work/register.txt"
 grep -q "a: " "$work/register.txt" && grep -q "b: " "$work/register.txt"
 python3 - "$work" <<'PY'
 import csv, os, sys
@@ -107,8 +107,7 @@ for name in ("a", "b"):
     want = {int(r["frame"]): r for r in csv.DictReader(open(os.path.join(folder, "offsets.csv")))}
     assert sorted(got) == sorted(want), (name, sorted(got))
     for frame in want:
-        err = max(abs(float(got[frame][k]) - float(got[0][k]) - float(want[frame][k]))
-                  for k in ("dx", "dy", "dz"))
+        err = max(abs(float(got[frame][k]) - float(want[frame][k])) for k in ("dx", "dy", "dz"))
         assert err < 0.0005, f"{name} frame {frame}: offset error {err} m"
     rows = list(csv.DictReader(open(os.path.join(folder, "centroids.csv"))))
     assert len(rows) == {"a": 12, "b": 16}[name], (name, len(rows))
@@ -128,7 +127,7 @@ done
 grep -q "pooled over 2 captures: MP 100.0%" "$work/eval.txt"
 # The discs' registered centroids are their true centres (offsets undone).
 centre_mm=$(sed -n 's/.*matched centres \([0-9.]*\) mm from the truth.*/\1/p' "$work/eval.txt")
-python3 -c "import sys; assert float(sys.argv[1]) < 0.5, sys.argv[1]" "$centre_mm"
+python3 -c "import sys; assert float(sys.argv[1]) < 0.1, sys.argv[1]" "$centre_mm"
 python3 - "$work" <<'PY'
 import json, os, sys
 for name, gt in (("a", 3), ("b", 4)):
