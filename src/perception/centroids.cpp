@@ -95,11 +95,11 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
   }
   if (mask.type() != CV_16UC1 || mask.size() != disparity.size())
     throw Error("centroids: mask must be CV_16UC1 or CV_8UC1 of the disparity's size");
-  std::map<int, MaskSpread> spread = spreadByLabel(mask);
+  const std::map<int, MaskSpread> spread = spreadByLabel(mask);
   std::vector<DetectionCentroid> centroids;
   for (const auto& [label, points] : pointsByLabel(disparity, mask, camera, options)) {
     if (static_cast<int>(points.size()) < options.min_points ||
-        points.size() < options.min_valid_fraction * spread[label].pixels)
+        points.size() < options.min_valid_fraction * spread.at(label).pixels)
       continue;
     const double median = medianDepth(points);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();  // camera frame
@@ -114,7 +114,8 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
     }
     if (count == 0) continue;
     Eigen::Vector3d mean = sum / count;
-    if (options.surface_to_centre) mean = surfaceToCentre(mean, spread[label].radiusPx(), camera);
+    if (options.surface_to_centre)
+      mean = surfaceToCentre(mean, spread.at(label).radiusPx(), camera);
     centroids.push_back({label, camera_pose * mean, count});
   }
   return centroids;

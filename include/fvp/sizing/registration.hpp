@@ -9,15 +9,15 @@
 //
 // with s0 the scale in metres (scipy's `loss="arctan", f_scale=s0`; Ceres's
 // ArctanLoss(s0^2)): pairs much closer than s0 count as least squares, pairs
-// much farther than s0 contribute a constant and so do not pull. Each offset
-// component is bounded to [-bound, bound]; the frame with most centroids is
-// held at zero during the solve. Solved with Ceres's bounded trust-region minimiser, then
-// refined from that solution at a narrower scale, which drops the pull of
-// spurious centroids near a fruitlet (DESIGN.md has the single 7 mm stage).
-// The narrow scale follows the data (refinementScale): 2 mm for centroids
-// that agree to a fraction of a millimetre, wider for noisier ones. The
-// offsets are then reported from the mean frame (meanFrameOffsets), not the
-// fixed one (DESIGN.md).
+// much farther than s0 contribute a constant and so do not pull. The frame
+// with most centroids is held at zero during the solve, and each other
+// offset component is bounded to [-bound, bound] relative to it. Solved with
+// Ceres's bounded trust-region minimiser, then refined from that solution at
+// a narrower scale, which drops the pull of spurious centroids near a
+// fruitlet (DESIGN.md has the single 7 mm stage). The narrow scale follows
+// the data (refinementScale): 2 mm for centroids that agree to a fraction of
+// a millimetre, wider for noisier ones. The offsets are then reported from
+// the mean frame (meanFrameOffsets), not the fixed one (DESIGN.md).
 
 #include <Eigen/Core>
 #include <optional>
