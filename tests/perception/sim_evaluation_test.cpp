@@ -13,6 +13,8 @@
 //   - centroids: distance between the centroid of a >= 80 % visible
 //     fruitlet's predicted mask (SGBM points) and the centroid of its true
 //     visible surface points (true depth), for fruitlets inside that range;
+//     and the pipeline's centroid (moved to the centre) against the true
+//     fruitlet centre;
 //   - target (frame 0): the detections assigned to the chosen cluster are all
 //     of the true target cluster, and the sphere holds every true target
 //     fruitlet centre and no other cluster's.
@@ -215,6 +217,9 @@ double fractionAtMost(const std::vector<double>& values, double limit) {
 
 struct Totals {
   std::vector<double> iou, iou_in_range, iou_near, disparity_error, centroid_error_mm;
+  // Distance to the true fruitlet centre: the pipeline's centroid (moved to
+  // the centre) and the visible surface's mean (not moved).
+  std::vector<double> centre_error_mm, surface_to_true_centre_mm;
   long fruitlet_pixels = 0, valid_fruitlet_pixels = 0;
   int scenes = 0, target_correct = 0, sphere_correct = 0, out_of_range = 0;
   std::ostringstream log;
@@ -262,6 +267,7 @@ void evaluateFrame(const CaptureFolder& capture, FrameId id, const TrueScene& sc
   CentroidOptions raw;
   raw.surface_to_centre = false;
   const auto predicted = detectionCentroids(disparity, labels, pose, camera, std::nullopt, raw);
+  const auto centres = detectionCentroids(disparity, labels, pose, camera);
   for (const TrueFruitlet& f : scene.fruitlets) {
     const cv::Mat region = instances == f.id + 1;
     const int visible = cv::countNonZero(region);
@@ -296,6 +302,14 @@ void evaluateFrame(const CaptureFolder& capture, FrameId id, const TrueScene& sc
         }
     const auto it = std::find_if(predicted.begin(), predicted.end(),
                                  [&](const DetectionCentroid& c) { return c.detection == label; });
+    const auto centre =
+        std::find_if(centres.begin(), centres.end(),
+                     [&](const DetectionCentroid& c) { return c.detection == label; });
+    if (label && it != predicted.end() && centre != centres.end()) {
+      const Eigen::Vector3d true_centre = f.centre + wind.at(f.cluster);
+      totals.centre_error_mm.push_back(1000.0 * (centre->position - true_centre).norm());
+      totals.surface_to_true_centre_mm.push_back(1000.0 * (it->position - true_centre).norm());
+    }
     if (label && n && it != predicted.end()) {
       const double error_mm = 1000.0 * (it->position - sum / n).norm();
       totals.centroid_error_mm.push_back(error_mm);
@@ -392,9 +406,12 @@ TEST(SimEvaluation, PerceptionAgainstTruth) {
                                                                    totals.centroid_error_mm.end()))
           << " mm, <= 2 mm: " << fractionAtMost(totals.centroid_error_mm, 2.0) << ", over "
           << totals.centroid_error_mm.size() << " fruitlets within the SGBM depth range ("
-          << totals.out_of_range << " others)\ntarget: chosen right in " << totals.target_correct
-          << "/" << totals.scenes << ", sphere right in " << totals.sphere_correct << "/"
-          << totals.scenes << "\n";
+          << totals.out_of_range << " others)\ncentres: median distance to the true centre "
+          << median(totals.centre_error_mm)
+          << " mm (visible-surface mean: " << median(totals.surface_to_true_centre_mm)
+          << " mm), <= 2 mm: " << fractionAtMost(totals.centre_error_mm, 2.0)
+          << "\ntarget: chosen right in " << totals.target_correct << "/" << totals.scenes
+          << ", sphere right in " << totals.sphere_correct << "/" << totals.scenes << "\n";
   std::cout << summary.str();
   std::ofstream(work / "summary.txt") << summary.str();
 
@@ -404,6 +421,7 @@ TEST(SimEvaluation, PerceptionAgainstTruth) {
   EXPECT_GE(mean(totals.iou_near), 0.9);
   EXPECT_LE(median(totals.disparity_error), study ? 0.5 : 0.8);
   EXPECT_LE(median(totals.centroid_error_mm), 2.0);
+  EXPECT_LT(median(totals.centre_error_mm), median(totals.surface_to_true_centre_mm));
   EXPECT_GE(totals.target_correct, study ? scenes - scenes / 30 : scenes - 1);
   EXPECT_GE(totals.sphere_correct, study ? scenes - 3 * scenes / 30 : scenes - 1);
 }
