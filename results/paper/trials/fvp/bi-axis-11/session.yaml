@@ -1,0 +1,27 @@
+planner: fvp
+seed: 7734211574279168634
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.13238880000000003
+    y: -1.0753956
+    z: 0.69800359999999995
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 64
+candidates: 8309
+attempts: 64
+budget_used_s: 119.13937637697511
+wall_s: 175.53732213399999
+stop_reason: budget
+initial_unknown_m3: 0.00090463499999999999
+final_unknown_m3: 0.00015703200000000001

@@ -1,0 +1,27 @@
+planner: nag-fvp
+seed: 6977936350237616837
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.29341499999999998
+    y: -1.6168994999999999
+    z: 0.72684074999999992
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 44
+candidates: 5622
+attempts: 45
+budget_used_s: 119.63251219402976
+wall_s: 82.056948774999995
+stop_reason: budget
+initial_unknown_m3: 0.00090409500000000005
+final_unknown_m3: 3.1887000000000001e-05

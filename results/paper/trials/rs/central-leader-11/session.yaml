@@ -1,0 +1,27 @@
+planner: rs
+seed: 7204248358266395303
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.49363916666666663
+    y: -1.351423
+    z: 0.73511866666666681
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 53
+candidates: 847
+attempts: 54
+budget_used_s: 119.61190339762349
+wall_s: 106.362229736
+stop_reason: budget
+initial_unknown_m3: 0.00090439200000000006
+final_unknown_m3: 6.018300000000001e-05

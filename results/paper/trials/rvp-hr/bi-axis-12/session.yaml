@@ -1,0 +1,27 @@
+planner: rvp-hr
+seed: 7561566014110709540
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.26132666666666665
+    y: -1.176809
+    z: 1.1261246666666667
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 21
+candidates: 2684
+attempts: 21
+budget_used_s: 119.87440929109513
+wall_s: 119.617899228
+stop_reason: budget
+initial_unknown_m3: 0.00090477000000000005
+final_unknown_m3: 2.4516e-05

@@ -1,0 +1,27 @@
+planner: rvp-lr
+seed: 7204248358266395303
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.49363916666666663
+    y: -1.351423
+    z: 0.73511866666666681
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 46
+candidates: 5880
+attempts: 46
+budget_used_s: 117.35797799056114
+wall_s: 135.81153475400001
+stop_reason: budget
+initial_unknown_m3: 0.00089800000000000004
+final_unknown_m3: 0

@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 1129064980961217034
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.28125233333333327
+    y: -1.0643469999999999
+    z: 1.2364673333333334
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 65
+candidates: 7302
+attempts: 65
+budget_used_s: 118.99708589473656
+wall_s: 97.921328699
+stop_reason: budget
+initial_unknown_m3: 0.00091600000000000004
+final_unknown_m3: 8.7000000000000001e-05

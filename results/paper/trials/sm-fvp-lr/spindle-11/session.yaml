@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 3942294081405431600
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.040123000000000006
+    y: -1.0919563999999999
+    z: 0.63720460000000001
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 46
+candidates: 6136
+attempts: 47
+budget_used_s: 119.0337066755626
+wall_s: 83.513307329
+stop_reason: budget
+initial_unknown_m3: 0.000901
+final_unknown_m3: 1.0000000000000002e-06
