@@ -33,6 +33,7 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels"));
   options.ellipse.edge_px = args.number("edge-px");
   options.final_size.min_fill = args.number("min-fill");
+  options.final_size.min_aspect = args.number("min-aspect");
   return options;
 }
 
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
                         "hull of each associated mask, size = baseline * minor axis / disparity\n"
                         "(ellipses.csv), and each fruitlet's size over its views (sizes.csv).\n"
                         "Runs the centroid, registration and association steps first when their\n"
-                        "tables are missing (or always, with --redo).");
+                        "tables are missing (or always, with --redo). A folder without masks (a\n"
+                        "finished fvp-experiment trial) is sized from its ellipses.csv.");
     args.positionals("CAPTURE...", 1, -1, "capture folders")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
         .option("disparity", "median", "disparity of a mask: median or max")
@@ -54,6 +56,8 @@ int main(int argc, char** argv) {
         .option("edge-px", "0.3", "added to both ellipse axes: the pixel-centre hull's inward bias")
         .option("min-fill", "0.9",
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
+        .option("min-aspect", "0.8",
+                "views whose ellipse is flatter (minor / major) do not set the size (0: off)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
         .flag("redo", "recompute every earlier step even when its table exists");

@@ -14,12 +14,18 @@ struct FruitletViews {
   std::vector<const EllipseRow*> sized;
 };
 
-// The view that sets the size, among those whose mask fills its ellipse;
+// A view of the whole fruitlet: its mask fills its ellipse, which is about
+// as round as a fruitlet.
+bool seesItWhole(const EllipseRow& e, const FinalSizeOptions& options) {
+  return e.fill >= options.min_fill && e.minor_px >= options.min_aspect * e.major_px;
+}
+
+// The view that sets the size, among those that see the whole fruitlet;
 // nullptr when there is none.
 const EllipseRow* chosenView(std::vector<const EllipseRow*> views,
                              const FinalSizeOptions& options) {
   views.erase(std::remove_if(views.begin(), views.end(),
-                             [&](const EllipseRow* e) { return e->fill < options.min_fill; }),
+                             [&](const EllipseRow* e) { return !seesItWhole(*e, options); }),
               views.end());
   if (views.empty()) return nullptr;
   // Sorted by size, then by (frame, detection) so that ties are deterministic.

@@ -56,6 +56,16 @@ std::vector<EllipseRow> fitAssociatedEllipses(const CaptureFolder& capture,
   return ellipses;
 }
 
+// The ellipses of the associated masks. A folder whose masks were dropped (a
+// finished fvp-experiment trial) is sized again from its ellipses.csv.
+std::vector<EllipseRow> associatedEllipses(const SizingWorkspace& ws,
+                                           const std::vector<AssociationRow>& associations,
+                                           const EllipseOptions& options) {
+  if (ws.capture().frames(Stream::Mask).empty() && ws.hasInput("ellipses.csv"))
+    return readEllipses(ws.input("ellipses.csv"));
+  return fitAssociatedEllipses(ws.capture(), associations, options);
+}
+
 }  // namespace
 
 SizingWorkspace::SizingWorkspace(const fs::path& capture, const std::optional<fs::path>& out)
@@ -163,8 +173,7 @@ std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOpti
                                                     " has no centroid");
     positions.push_back(it->second);
   }
-  const std::vector<EllipseRow> ellipses =
-      fitAssociatedEllipses(ws.capture(), associations, options.ellipse);
+  const std::vector<EllipseRow> ellipses = associatedEllipses(ws, associations, options.ellipse);
   std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses, options.final_size);
   writeEllipses(ws.output("ellipses.csv"), ellipses);
   writeSizes(ws.output("sizes.csv"), sizes);

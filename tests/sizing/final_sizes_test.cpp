@@ -69,5 +69,34 @@ TEST(FinalSizes, OnlyViewsThatFillTheirEllipseSetTheSize) {
   EXPECT_DOUBLE_EQ(ungated[1].size_mm, 7.0);
 }
 
+// A sliver of a fruitlet cut by a straight occluding edge fills its ellipse
+// but is much flatter than a fruitlet: it does not set a size, whole views do.
+TEST(FinalSizes, FlatSliversDoNotSetTheSize) {
+  const auto view = [](int frame, int detection, double size_mm, double major, double minor) {
+    EllipseRow row = ellipse(frame, detection, size_mm);
+    row.major_px = major;
+    row.minor_px = minor;
+    return row;
+  };
+  const std::vector<AssociationRow> associations = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0},
+                                                    {0, 2, 1}, {1, 2, 1}, {2, 2, 1}};
+  const std::vector<Eigen::Vector3d> positions(associations.size(), Eigen::Vector3d::Zero());
+  const std::vector<EllipseRow> ellipses = {
+      view(0, 1, 9.2, 40, 38), view(1, 1, 9.3, 42, 37),  // whole views (0.95, 0.88)
+      view(2, 1, 9.9, 50, 30),                           // flat, oversized: not the largest
+      view(0, 2, 5.3, 36, 23), view(1, 2, 4.0, 35, 17),  // fruitlet 1: only slivers
+      view(2, 2, 3.1, 30, 13)};
+  const std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses);
+  ASSERT_EQ(sizes.size(), 1u);
+  EXPECT_EQ(sizes[0].fruitlet, 0);
+  EXPECT_DOUBLE_EQ(sizes[0].size_mm, 9.3);
+  FinalSizeOptions off;
+  off.min_aspect = 0;
+  const std::vector<SizeRow> ungated = finalSizes(associations, positions, ellipses, off);
+  ASSERT_EQ(ungated.size(), 2u);
+  EXPECT_DOUBLE_EQ(ungated[0].size_mm, 9.9);
+  EXPECT_DOUBLE_EQ(ungated[1].size_mm, 5.3);
+}
+
 }  // namespace
 }  // namespace fvp

@@ -84,5 +84,38 @@ TEST(Pipeline, CentroidsAndRegistrationOfACaptureFolder) {
   EXPECT_TRUE(ensureSizes(ws, options).empty());
 }
 
+// A finished fvp-experiment trial keeps its tables but not its masks: it is
+// sized again from its ellipses.csv, with today's final-size rules.
+TEST(Pipeline, AFolderWithoutMasksIsSizedFromItsEllipses) {
+  TempDir dir;
+  CaptureFolder folder = CaptureFolder::create(dir.path / "c", StereoCamera::fieldDefault());
+  std::vector<CentroidRow> centroids;
+  std::vector<AssociationRow> associations;
+  std::vector<EllipseRow> ellipses;
+  for (int frame = 0; frame < 3; ++frame) {
+    folder.writePose(frame, Pose::Identity());
+    centroids.push_back({frame, 1, Eigen::Vector3d(0.01, 0, 0.4), 500});
+    associations.push_back({frame, 1, 0});
+    EllipseRow e;
+    e.frame = frame;
+    e.detection = 1;
+    e.major_px = 40;
+    e.minor_px = frame == 2 ? 20 : 38;  // frame 2: a flat sliver
+    e.size_mm = 9.0 + 0.1 * frame;
+    ellipses.push_back(e);
+  }
+  writeCentroids(folder.file("centroids.csv"), centroids);
+  writeRegistration(
+      folder.file("registration.csv"),
+      {{0, Eigen::Vector3d::Zero()}, {1, Eigen::Vector3d::Zero()}, {2, Eigen::Vector3d::Zero()}});
+  writeAssociations(folder.file("associations.csv"), associations);
+  writeEllipses(folder.file("ellipses.csv"), ellipses);
+  const SizingWorkspace ws(folder.root(), dir.path / "out");
+  const std::vector<SizeRow> sizes = writeSizingStep(ws, SizingOptions{});
+  ASSERT_EQ(sizes.size(), 1u);
+  EXPECT_DOUBLE_EQ(sizes[0].size_mm, 9.1);
+  EXPECT_EQ(readEllipses(dir.path / "out" / "ellipses.csv").size(), 3u);
+}
+
 }  // namespace
 }  // namespace fvp

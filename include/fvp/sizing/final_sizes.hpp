@@ -26,10 +26,20 @@ struct FinalSizeOptions {
   /// measurable size, as with calipers that cannot reach it: finding whole
   /// views is the planner's job. 0 turns the gate off.
   double min_fill = 0.9;
+  /// Nor do views whose ellipse is flatter than this (minor / major axis).
+  /// Apple fruitlets are near-spheres, length / diameter at most ~1.2, so a
+  /// whole view has a ratio of at least ~0.83; a fruitlet cut by a straight
+  /// occluding edge can leave a convex sliver that fills its ellipse (the
+  /// fill gate passes it) but is sized by its short axis: a 9.28 mm
+  /// fruitlet seen as a 0.64 sliver was sized 5.32 mm. Over 1433 views sized
+  /// within 5 % on 334 paper-preset trials the ratio was at least 0.825.
+  /// 0 turns the gate off.
+  double min_aspect = 0.8;
 };
 
 /// One row per fruitlet of `associations` that has at least one sized view
-/// (an ellipse row with the same frame and detection) passing min_fill,
+/// (an ellipse row with the same frame and detection) passing min_fill and
+/// min_aspect,
 /// ascending by fruitlet:
 /// the aggregated size, the number of sized views, the view that set the size,
 /// and the mean registered position of the fruitlet's associated detections

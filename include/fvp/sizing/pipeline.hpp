@@ -75,7 +75,8 @@ std::vector<CentroidRow> writeCentroidsStep(const SizingWorkspace& ws,
 RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const SizingOptions& options);
 std::vector<AssociationRow> writeAssociationStep(const SizingWorkspace& ws,
                                                  const SizingOptions& options);
-/// Writes ellipses.csv and sizes.csv; returns the sizes.
+/// Writes ellipses.csv (fitted to the masks; read when the folder has no
+/// masks) and sizes.csv; returns the sizes.
 std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOptions& options);
 
 /// Each table: read from the workspace, or computed (with the steps it needs)
