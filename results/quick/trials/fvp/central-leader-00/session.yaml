@@ -1,0 +1,27 @@
+planner: fvp
+seed: 5034808883690961130
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.39353424999999997
+    y: -1.1864975
+    z: 0.82363800000000009
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 59
+candidates: 9550
+attempts: 59
+budget_used_s: 118.41442674274091
+wall_s: 110.648224633
+stop_reason: budget
+initial_unknown_m3: 0.00090441899999999995
+final_unknown_m3: 8.3133000000000005e-05

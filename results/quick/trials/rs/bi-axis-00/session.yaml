@@ -1,0 +1,27 @@
+planner: rs
+seed: 5572423863629439890
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.29649866666666669
+    y: -1.0252686666666666
+    z: 0.7018833333333333
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 50
+candidates: 799
+attempts: 50
+budget_used_s: 118.63606631717229
+wall_s: 60.233415512999997
+stop_reason: budget
+initial_unknown_m3: 0.00090423000000000001
+final_unknown_m3: 2.2599000000000002e-05

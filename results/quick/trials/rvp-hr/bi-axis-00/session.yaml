@@ -1,0 +1,27 @@
+planner: rvp-hr
+seed: 5572423863629439890
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.29649866666666669
+    y: -1.0252686666666666
+    z: 0.7018833333333333
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 23
+candidates: 2938
+attempts: 22
+budget_used_s: 122.91696687500708
+wall_s: 113.95156303
+stop_reason: budget
+initial_unknown_m3: 0.00090317700000000012
+final_unknown_m3: 7.2899999999999997e-05

@@ -1,0 +1,27 @@
+planner: sm-fvp-lr
+seed: 5572423863629439890
+budget_s: 120
+compute_time: measured
+capture_latency_s: 1
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: -0.29649866666666669
+    y: -1.0252686666666666
+    z: 0.7018833333333333
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+views: 55
+candidates: 4502
+attempts: 55
+budget_used_s: 119.9157887157229
+wall_s: 82.610478287000007
+stop_reason: budget
+initial_unknown_m3: 0.00091700000000000006
+final_unknown_m3: 0
