@@ -20,8 +20,8 @@ robot_base:
 views: 45
 candidates: 1131
 attempts: 48
-budget_used_s: 118.22623309654846
-wall_s: 52.381740120000003
+budget_used_s: 118.11373831754841
+wall_s: 50.857861317999998
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 3.1428000000000005e-05

@@ -20,8 +20,8 @@ robot_base:
 views: 45
 candidates: 1170
 attempts: 45
-budget_used_s: 118.38284822757814
-wall_s: 55.248109569999997
+budget_used_s: 118.59260265557816
+wall_s: 57.843779957999999
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
 final_unknown_m3: 3.1940999999999998e-05

@@ -20,8 +20,8 @@ robot_base:
 views: 45
 candidates: 1131
 attempts: 48
-budget_used_s: 117.81448537640588
-wall_s: 53.579834284
+budget_used_s: 117.7628704384059
+wall_s: 46.783361278999998
 stop_reason: exhausted
 initial_unknown_m3: 0.00090444600000000016
 final_unknown_m3: 1.4175000000000001e-05

@@ -19,9 +19,9 @@ robot_base:
     z: -0
 views: 52
 candidates: 7254
-attempts: 51
-budget_used_s: 120.11995793535397
-wall_s: 94.125984643999999
+attempts: 52
+budget_used_s: 118.71052491935397
+wall_s: 89.999241574999999
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 5.6079000000000003e-05

@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 59
-candidates: 9550
-attempts: 59
-budget_used_s: 118.41442674274091
-wall_s: 110.648224633
+views: 61
+candidates: 9805
+attempts: 61
+budget_used_s: 118.68296726444765
+wall_s: 94.637438524999993
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 8.3133000000000005e-05
+final_unknown_m3: 7.2765000000000012e-05

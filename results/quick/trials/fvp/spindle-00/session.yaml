@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 62
-candidates: 7917
-attempts: 62
-budget_used_s: 118.73645411407813
-wall_s: 109.36515152200001
+views: 66
+candidates: 8427
+attempts: 66
+budget_used_s: 118.63952854206238
+wall_s: 97.370745338999996
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
-final_unknown_m3: 0.00019882800000000001
+final_unknown_m3: 0.00019350900000000002

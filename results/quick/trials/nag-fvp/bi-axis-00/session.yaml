@@ -20,8 +20,8 @@ robot_base:
 views: 43
 candidates: 5497
 attempts: 48
-budget_used_s: 118.72790582690489
-wall_s: 79.543594816999999
+budget_used_s: 118.51295864190487
+wall_s: 77.968432113000006
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 8.7749999999999998e-06

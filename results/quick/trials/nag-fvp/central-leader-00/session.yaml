@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 45
-candidates: 5756
-attempts: 45
-budget_used_s: 119.27635530440133
-wall_s: 93.728497357999998
+views: 48
+candidates: 6139
+attempts: 47
+budget_used_s: 120.43976225702468
+wall_s: 74.775131594000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 3.8988e-05
+final_unknown_m3: 3.7098000000000003e-05

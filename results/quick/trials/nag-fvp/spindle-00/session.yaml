@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 38
-candidates: 4856
-attempts: 45
-budget_used_s: 120.50624785452264
-wall_s: 88.935739708
+views: 41
+candidates: 5239
+attempts: 49
+budget_used_s: 118.43639153636471
+wall_s: 77.516518833000006
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
-final_unknown_m3: 5.5350000000000004e-06
+final_unknown_m3: 5.4539999999999998e-06

@@ -20,8 +20,8 @@ robot_base:
 views: 50
 candidates: 799
 attempts: 50
-budget_used_s: 118.63606631717229
-wall_s: 60.233415512999997
+budget_used_s: 118.47371443417217
+wall_s: 54.557277788
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 2.2599000000000002e-05

@@ -20,8 +20,8 @@ robot_base:
 views: 51
 candidates: 812
 attempts: 51
-budget_used_s: 119.68472360747371
-wall_s: 61.783280251999997
+budget_used_s: 119.58387298947349
+wall_s: 58.203798904999999
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
 final_unknown_m3: 4.7493000000000008e-05

@@ -20,8 +20,8 @@ robot_base:
 views: 47
 candidates: 750
 attempts: 48
-budget_used_s: 119.18539285875235
-wall_s: 52.813791901999998
+budget_used_s: 118.99280109575241
+wall_s: 46.744139830000002
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
 final_unknown_m3: 1.9089e-05

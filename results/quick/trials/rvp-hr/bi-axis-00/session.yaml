@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 23
-candidates: 2938
+views: 22
+candidates: 2810
 attempts: 22
-budget_used_s: 122.91696687500708
-wall_s: 113.95156303
+budget_used_s: 118.15789692583068
+wall_s: 106.223673338
 stop_reason: budget
 initial_unknown_m3: 0.00090317700000000012
-final_unknown_m3: 7.2899999999999997e-05
+final_unknown_m3: 7.4358000000000009e-05

@@ -20,8 +20,8 @@ robot_base:
 views: 23
 candidates: 2939
 attempts: 22
-budget_used_s: 120.30067526201036
-wall_s: 115.91618301
+budget_used_s: 121.8203867240104
+wall_s: 116.00946378
 stop_reason: budget
 initial_unknown_m3: 0.00090412199999999993
 final_unknown_m3: 0.00010770300000000001

@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 23
-candidates: 2939
-attempts: 23
-budget_used_s: 123.26630760671289
-wall_s: 114.892081932
+views: 25
+candidates: 3195
+attempts: 25
+budget_used_s: 120.67370766177341
+wall_s: 102.96372451400001
 stop_reason: budget
 initial_unknown_m3: 0.00090447300000000004
-final_unknown_m3: 1.1313000000000002e-05
+final_unknown_m3: 1.1043000000000001e-05

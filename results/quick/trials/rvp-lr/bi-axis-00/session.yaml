@@ -19,9 +19,9 @@ robot_base:
     z: -0
 views: 49
 candidates: 6262
-attempts: 51
-budget_used_s: 118.76542365694955
-wall_s: 70.940942374000002
+attempts: 50
+budget_used_s: 120.29768024994947
+wall_s: 74.495463768999997
 stop_reason: budget
 initial_unknown_m3: 0.00091200000000000016
 final_unknown_m3: 0

@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 44
-candidates: 5630
-attempts: 45
-budget_used_s: 118.32715846119773
-wall_s: 72.427534488999996
+views: 45
+candidates: 5758
+attempts: 46
+budget_used_s: 119.56997649368002
+wall_s: 70.848480600000002
 stop_reason: budget
 initial_unknown_m3: 0.00089600000000000009
 final_unknown_m3: 8.0000000000000013e-06

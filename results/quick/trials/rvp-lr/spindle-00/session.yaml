@@ -19,9 +19,9 @@ robot_base:
     z: -0
 views: 47
 candidates: 5921
-attempts: 47
-budget_used_s: 120.63807981507685
-wall_s: 81.493784708000007
+attempts: 48
+budget_used_s: 117.95473466307683
+wall_s: 75.385290726999997
 stop_reason: budget
 initial_unknown_m3: 0.00091600000000000004
 final_unknown_m3: 0

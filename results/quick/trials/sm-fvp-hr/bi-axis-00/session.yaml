@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 27
-candidates: 3961
-attempts: 26
-budget_used_s: 122.27282205483587
-wall_s: 124.988243267
+views: 25
+candidates: 3705
+attempts: 25
+budget_used_s: 119.44371722846078
+wall_s: 119.53423852100001
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.00013078800000000001
+final_unknown_m3: 0.00014361300000000001

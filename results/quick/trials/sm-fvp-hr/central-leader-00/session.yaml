@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 29
-candidates: 3837
-attempts: 28
-budget_used_s: 121.2155312554673
-wall_s: 123.943102274
+views: 32
+candidates: 4220
+attempts: 32
+budget_used_s: 119.6642753082121
+wall_s: 119.39376471600001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.000209061
+final_unknown_m3: 0.00020784600000000003

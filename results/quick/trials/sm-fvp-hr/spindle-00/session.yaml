@@ -20,8 +20,8 @@ robot_base:
 views: 34
 candidates: 4342
 attempts: 34
-budget_used_s: 119.15039576337918
-wall_s: 110.645305685
+budget_used_s: 119.65378021937903
+wall_s: 107.495594221
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
 final_unknown_m3: 0.00037675800000000004

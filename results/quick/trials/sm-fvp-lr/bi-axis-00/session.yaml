@@ -20,8 +20,8 @@ robot_base:
 views: 55
 candidates: 4502
 attempts: 55
-budget_used_s: 119.9157887157229
-wall_s: 82.610478287000007
+budget_used_s: 118.38907089472283
+wall_s: 75.101503143000002
 stop_reason: budget
 initial_unknown_m3: 0.00091700000000000006
 final_unknown_m3: 0

@@ -20,8 +20,8 @@ robot_base:
 views: 44
 candidates: 4898
 attempts: 47
-budget_used_s: 119.67374899935548
-wall_s: 79.984613619000001
+budget_used_s: 118.53899110935548
+wall_s: 75.603495609999996
 stop_reason: budget
 initial_unknown_m3: 0.00089500000000000007
 final_unknown_m3: 4.0000000000000007e-06

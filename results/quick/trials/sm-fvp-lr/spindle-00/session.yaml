@@ -17,11 +17,11 @@ robot_base:
     x: -0
     y: 0
     z: -0
-views: 69
-candidates: 7759
-attempts: 69
-budget_used_s: 119.49743253410011
-wall_s: 94.683505912000001
+views: 70
+candidates: 7951
+attempts: 70
+budget_used_s: 119.95229020378255
+wall_s: 86.331453584000002
 stop_reason: budget
 initial_unknown_m3: 0.00091600000000000004
-final_unknown_m3: 1.1999999999999999e-05
+final_unknown_m3: 8.0000000000000013e-06
