@@ -8,12 +8,14 @@
 #include <fvp/perception/segmentation.hpp>
 #include <iostream>
 
+#include "centroid_options.hpp"
 #include "cli.hpp"
 
 namespace {
 
 struct Settings {
   fvp::SegmentationOptions segmentation;
+  fvp::CentroidOptions centroid_options;
   bool segment = true;
   bool centroids = false;
 };
@@ -41,7 +43,7 @@ void process(const std::filesystem::path& root, const Settings& settings) {
   const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
   if (settings.segment) segmentFolder(capture, settings.segmentation);
   if (settings.centroids) {
-    const auto rows = fvp::captureCentroids(capture);
+    const auto rows = fvp::captureCentroids(capture, settings.centroid_options);
     fvp::writeCentroids(capture.file("centroids.csv"), rows);
     std::cerr << root.string() << ": " << rows.size() << " centroids\n";
   }
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
         .option("min-pixels", "100", "smallest mask kept (pixels)")
         .flag("centroids", "also write centroids.csv")
         .flag("centroids-only", "only write centroids.csv, from the existing masks/");
+    fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     Settings settings;
     settings.segmentation.hsv_threshold = args.number("hsv-threshold");
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
     settings.segmentation.min_mask_pixels = static_cast<int>(args.integer("min-pixels"));
     settings.segment = !args.has("centroids-only");
     settings.centroids = args.has("centroids") || args.has("centroids-only");
+    fvp::cli::readCentroidOptions(args, settings.centroid_options);
     return fvp::cli::forEachFolder("fvp-segment", args.positional(),
                                    [&](const auto& root) { process(root, settings); });
   });
