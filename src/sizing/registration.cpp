@@ -129,6 +129,16 @@ void solve(ceres::Problem& problem, const RegistrationOptions& options,
   result.iterations += static_cast<int>(summary.iterations.size());
 }
 
+// Each frame's offset in the world frame, R_i t_i, checking there is one
+// offset per frame.
+std::vector<Eigen::Vector3d> worldShifts(const std::vector<RegistrationFrame>& frames,
+                                         const std::vector<Eigen::Vector3d>& offsets) {
+  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  std::vector<Eigen::Vector3d> shifts(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) shifts[i] = frames[i].rotation * offsets[i];
+  return shifts;
+}
+
 }  // namespace
 
 int defaultFixedFrame(const std::vector<RegistrationFrame>& frames) {
@@ -209,11 +219,11 @@ RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
 
 std::vector<Eigen::Vector3d> meanFrameOffsets(const std::vector<RegistrationFrame>& frames,
                                               const std::vector<Eigen::Vector3d>& offsets) {
-  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  const std::vector<Eigen::Vector3d> shifts = worldShifts(frames, offsets);
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   std::size_t centroids = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    weighted += static_cast<double>(frames[i].centroids.size()) * (frames[i].rotation * offsets[i]);
+    weighted += static_cast<double>(frames[i].centroids.size()) * shifts[i];
     centroids += frames[i].centroids.size();
   }
   if (centroids == 0) return offsets;
@@ -226,9 +236,7 @@ std::vector<Eigen::Vector3d> meanFrameOffsets(const std::vector<RegistrationFram
 
 double refinementScale(const std::vector<RegistrationFrame>& frames,
                        const std::vector<Eigen::Vector3d>& offsets, double scale) {
-  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
-  std::vector<Eigen::Vector3d> shifts(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) shifts[i] = frames[i].rotation * offsets[i];
+  const std::vector<Eigen::Vector3d> shifts = worldShifts(frames, offsets);
   std::vector<double> nearest;
   for (std::size_t i = 0; i < frames.size(); ++i)
     for (std::size_t j = 0; j < frames.size(); ++j) {
@@ -248,18 +256,14 @@ double refinementScale(const std::vector<RegistrationFrame>& frames,
 
 double registrationCost(const std::vector<RegistrationFrame>& frames,
                         const std::vector<Eigen::Vector3d>& offsets, double scale) {
-  if (offsets.size() != frames.size()) throw Error("registration: one offset per frame expected");
+  const std::vector<Eigen::Vector3d> shifts = worldShifts(frames, offsets);
   const double a = scale * scale;
   double cost = 0;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    for (std::size_t j = i + 1; j < frames.size(); ++j) {
-      const Eigen::Vector3d shift_i = frames[i].rotation * offsets[i];
-      const Eigen::Vector3d shift_j = frames[j].rotation * offsets[j];
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (std::size_t j = i + 1; j < frames.size(); ++j)
       for (const Eigen::Vector3d& c_i : frames[i].centroids)
         for (const Eigen::Vector3d& c_j : frames[j].centroids)
-          cost += a * std::atan(((c_i + shift_i) - (c_j + shift_j)).squaredNorm() / a);
-    }
-  }
+          cost += a * std::atan(((c_i + shifts[i]) - (c_j + shifts[j])).squaredNorm() / a);
   return 0.5 * cost;
 }
 
