@@ -4,6 +4,8 @@
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/experiment/subprocess.hpp>
 #include <fvp/experiment/trial_runner.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -21,15 +23,47 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
+std::vector<double> budgetList(const std::string& text) {
+  std::vector<double> budgets;
+  for (const std::string& item : splitList(text)) {
+    char* end = nullptr;
+    const double budget = std::strtod(item.c_str(), &end);
+    if (*end != '\0' || !(budget > 0) || !std::isfinite(budget))
+      throw fvp::cli::UsageError("--budgets takes positive seconds separated by commas: " + text);
+    budgets.push_back(budget);
+  }
+  return budgets;
+}
+
+std::string exact(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
+// What a trial runs with besides its scene: shared by the harness and the
+// child process that runs one trial.
+void readTrialOptions(const fvp::cli::Args& args, ExperimentOptions& options) {
+  if (args.has("budget")) options.budget_s = args.number("budget");
+  if (args.has("budgets")) options.budgets = budgetList(args.get("budgets"));
+  if (args.has("joint-limits")) options.joint_limits = args.get("joint-limits");
+  if (args.has("capture-latency")) {
+    options.capture_latency_s = args.number("capture-latency");
+    if (!(*options.capture_latency_s >= 0) || !std::isfinite(*options.capture_latency_s))
+      throw fvp::cli::UsageError("--capture-latency must be a finite number >= 0");
+  }
+  options.compute_time = args.get("compute-time");
+}
+
 ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
   ExperimentOptions options = preset(args.get("preset"));
   if (args.has("methods")) options.methods = splitList(args.get("methods"));
   if (args.has("topologies")) options.topologies = splitList(args.get("topologies"));
   if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials"));
-  if (args.has("budget")) options.budget_s = args.number("budget");
   if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs"));
+  readTrialOptions(args, options);
   options.seed = static_cast<std::uint64_t>(args.integer("seed"));
-  options.compute_time = args.get("compute-time");
   options.keep_frames = args.has("keep-frames");
   if (options.trials < 1 || options.jobs < 1 || !(options.budget_s > 0))
     throw fvp::cli::UsageError("--trials, --jobs and --budget must be positive");
@@ -39,10 +73,7 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
 // The arguments that make a child process run exactly one trial.
 std::vector<std::string> childArguments(const Trial& trial, const std::filesystem::path& folder,
                                         const ExperimentOptions& options) {
-  std::ostringstream budget;
-  budget.precision(17);
-  budget << options.budget_s;
-  return {currentExecutable().string(),
+  std::vector<std::string> arguments = {currentExecutable().string(),
           "--run-trial",
           folder.string(),
           "--method",
@@ -56,15 +87,24 @@ std::vector<std::string> childArguments(const Trial& trial, const std::filesyste
           "--index",
           std::to_string(trial.index),
           "--budget",
-          budget.str(),
+          exact(options.budget_s),
           "--compute-time",
           options.compute_time};
+  if (!options.budgets.empty()) {
+    std::string list;
+    for (const double budget : options.budgets) list += (list.empty() ? "" : ",") + exact(budget);
+    arguments.insert(arguments.end(), {"--budgets", list});
+  }
+  if (!options.joint_limits.empty())
+    arguments.insert(arguments.end(), {"--joint-limits", options.joint_limits.string()});
+  if (options.capture_latency_s)
+    arguments.insert(arguments.end(), {"--capture-latency", exact(*options.capture_latency_s)});
+  return arguments;
 }
 
 void runOneTrial(const fvp::cli::Args& args) {
   ExperimentOptions options = preset("quick");
-  options.budget_s = args.number("budget");
-  options.compute_time = args.get("compute-time");
+  readTrialOptions(args, options);
   Trial trial{args.get("method"), args.get("topology"), args.get("foliage"),
               static_cast<int>(args.integer("index")),
               static_cast<std::uint64_t>(std::stoull(args.get("scene-seed")))};
@@ -92,9 +132,17 @@ int main(int argc, char** argv) {
         .option("methods", "", "comma-separated variants (default: all eight of Table I)")
         .option("topologies", "", "comma-separated topologies (default: all three)")
         .option("trials", "", "trials per topology (overrides the preset)")
-        .option("budget", "", "seconds per trial (default: the preset's, 120)")
+        .option("budget", "", "seconds per trial of Table I (default: the preset's, 120)")
         .option("jobs", "", "trials run at once (default 2)")
         .option("seed", "2023", "base seed of the scenes")
+        .option("budgets", "",
+                "comma-separated budgets to score too (e.g. 30,60,120,240): each trial runs at "
+                "the largest and is sized on its frames within each; writes curves.csv, "
+                "plots/curves-*.svg and tables/")
+        .option("joint-limits", "",
+                "MoveIt joint_limits.yaml timing the robot (default: data/robots/"
+                "joint_limits.yaml; joint_limits_fast.yaml is the fast sensitivity set)")
+        .option("capture-latency", "", "seconds charged per capture (default: fvp-run's)")
         .option("compute-time", "measured", "measured | fixed planner compute charging")
         .flag("keep-frames", "keep each trial's images, disparities and masks (~0.5 GB a trial)")
         .flag("tabulate", "only re-tabulate the finished trials")

@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
                 "with --compute-time fixed: seconds per sampling round, IG round, motion "
                 "attempt, map update")
         .option("capture-latency", "1", "seconds charged per capture")
+        .option("joint-limits", "",
+                "MoveIt joint_limits.yaml timing the robot's trajectories (default: the one "
+                "beside the URDF, data/robots/joint_limits.yaml)")
         .option("disparity-margin", "0.01",
                 "after the initial view, match stereo only in the image box of the Attention "
                 "Region grown by this (metres) and within the map range; -1: whole frames")
@@ -130,6 +133,9 @@ int main(int argc, char** argv) {
     config.compute_time = compute_time;
     config.fixed_costs = parseFixedCosts(args.get("fixed-costs"));
     config.capture_latency_s = args.number("capture-latency");
+    if (!(config.capture_latency_s >= 0) || !std::isfinite(config.capture_latency_s))
+      throw fvp::cli::UsageError("--capture-latency must be a finite number >= 0");
+    if (args.has("joint-limits")) config.joint_limits = args.get("joint-limits");
     config.seed = static_cast<std::uint64_t>(seed);
     config.camera = fvp::StereoCamera::fieldDefault().scaled(scale);
     config.render.wind = !args.has("no-wind");

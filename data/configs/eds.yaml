@@ -1,8 +1,8 @@
 # Planner variant eds (paper Table I): naive evenly distributed sampler.
-# Viewpoints evenly spaced (Fibonacci spiral) on a partial sphere around the
-# Attention Region, visited in spiral order from the pole (the view straight
-# from the robot side) outward; unreachable ones are skipped, and the session
-# ends when the sphere is used up. The dual map is still integrated and charged.
+# Six viewpoints evenly spaced (Fibonacci spiral) on a partial sphere around the
+# Attention Region, as in the paper, visited in the shortest open tour from the
+# initial view; unreachable ones are skipped, and the session ends when the
+# sphere is used up. The dual map is still integrated and charged.
 name: eds
 description: "Evenly spaced viewpoints on a partial sphere around the Attention Region"
 sampler: even_sphere
@@ -15,6 +15,6 @@ map:
 sampling:
   sphere_distance: 0.40
   cap_half_angle_deg: 60
-  sphere_points: 48         # about as many views as the budget pays for (RS takes ~50)
+  sphere_points: 6          # the paper: "6 viewpoints sampled from a partial Fibonacci sphere"
 motion:
-  max_attempts: 48
+  max_attempts: 6

@@ -11,14 +11,29 @@ namespace {
 struct Row {
   const char* name;
   const char* unit;
-  double Metrics::*field;
   int decimals;
+  double (*ours)(const MethodColumn&);
+  std::optional<double> (*paper)(const std::string& method);
 };
 
-const Row kRows[] = {{"MP", "%", &Metrics::mp, 1},
-                     {"MAE", "mm", &Metrics::mae_mm, 3},
-                     {"MAPE", "%", &Metrics::mape, 2},
-                     {"R2", "", &Metrics::r2, 3}};
+template <double Metrics::*field>
+double pooled(const MethodColumn& column) {
+  return column.metrics.*field;
+}
+
+template <double Metrics::*field>
+std::optional<double> paperMetric(const std::string& method) {
+  if (const auto paper = paperFigures(method)) return (*paper).*field;
+  return std::nullopt;
+}
+
+const Row kRows[] = {
+    {"MP", "%", 1, pooled<&Metrics::mp>, paperMetric<&Metrics::mp>},
+    {"MAE", "mm", 3, pooled<&Metrics::mae_mm>, paperMetric<&Metrics::mae_mm>},
+    {"MAPE", "%", 2, pooled<&Metrics::mape>, paperMetric<&Metrics::mape>},
+    {"R2", "", 3, pooled<&Metrics::r2>, paperMetric<&Metrics::r2>},
+    {"MNI", "", 2, [](const MethodColumn& c) { return c.mni; }, paperMni},
+};
 
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "–";
@@ -46,6 +61,15 @@ std::optional<Metrics> paperFigures(const std::string& method) {
   return it->second;
 }
 
+std::optional<double> paperMni(const std::string& method) {
+  // The commented-out draft of Table I in the paper's source; the other
+  // variants' cells there read TBD.
+  static const std::map<std::string, double> mni = {{"fvp", 7.07}, {"rs", 7.65}, {"eds", 6.0}};
+  const auto it = mni.find(method);
+  if (it == mni.end()) return std::nullopt;
+  return it->second;
+}
+
 void writeTableCsv(const std::filesystem::path& file, const std::vector<MethodColumn>& columns) {
   std::vector<std::string> header = {"metric"};
   for (const auto& column : columns) header.push_back(column.method);
@@ -53,7 +77,7 @@ void writeTableCsv(const std::filesystem::path& file, const std::vector<MethodCo
   for (const Row& row : kRows) {
     std::vector<std::string> cells = {row.name};
     for (const auto& column : columns) {
-      const double value = column.metrics.*row.field;
+      const double value = row.ours(column);
       cells.push_back(std::isfinite(value) ? formatNumber(value) : "nan");
     }
     table.addRow(cells);
@@ -71,9 +95,9 @@ std::string tableMarkdown(const std::vector<MethodColumn>& columns) {
   for (const Row& row : kRows) {
     out << "| " << row.name << (*row.unit ? std::string(" (") + row.unit + ")" : "") << " |";
     for (const auto& column : columns) {
-      out << " " << fixed(column.metrics.*row.field, row.decimals);
-      if (const auto paper = paperFigures(column.method))
-        out << " (paper " << fixed((*paper).*row.field, row.decimals) << ")";
+      out << " " << fixed(row.ours(column), row.decimals);
+      if (const auto paper = row.paper(column.method))
+        out << " (paper " << fixed(*paper, row.decimals) << ")";
       out << " |";
     }
     out << "\n";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/core/rng.hpp>
@@ -10,6 +11,16 @@ const std::vector<std::string>& tableMethods() {
                                                    "rvp-lr", "rvp-hr",  "rs",        "eds"};
   return methods;
 }
+
+std::vector<double> scoredBudgets(const ExperimentOptions& options) {
+  std::vector<double> budgets = options.budgets;
+  budgets.push_back(options.budget_s);
+  std::sort(budgets.begin(), budgets.end());
+  budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
+  return budgets;
+}
+
+double runBudget(const ExperimentOptions& options) { return scoredBudgets(options).back(); }
 
 ExperimentOptions preset(const std::string& name) {
   ExperimentOptions options;

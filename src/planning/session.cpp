@@ -66,17 +66,25 @@ struct Robot {
   Pose cameraPose() const { return model.cameraPose(q); }
 
   RobotModel model;
+  JointLimits limits;  // as read; the model's joints carry them scaled
   WorkspaceTree workspace;
   std::unique_ptr<MotionPlanner> motion;
   JointVector q = JointVector::Zero();
   std::shared_ptr<const octomap::OcTree> environment;
 };
 
-RobotModel loadRobot(const SessionConfig& cfg) {
-  return RobotModel::load(cfg.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : cfg.urdf);
+std::filesystem::path urdfOf(const SessionConfig& cfg) {
+  return cfg.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : cfg.urdf;
 }
 
-Robot::Robot(const sim::Scene& scene, const SessionConfig& cfg) : model(loadRobot(cfg)) {
+JointLimits jointLimitsOf(const SessionConfig& cfg) {
+  return JointLimits::load(cfg.joint_limits.empty() ? jointLimitsBeside(urdfOf(cfg))
+                                                    : cfg.joint_limits);
+}
+
+Robot::Robot(const sim::Scene& scene, const SessionConfig& cfg)
+    : model(RobotModel::load(urdfOf(cfg))), limits(jointLimitsOf(cfg)) {
+  limits.applyTo(model);
   const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
   model.setBasePose(robotBasePose(model, cluster.center(scene.fruitlets), -Eigen::Vector3d::UnitY(),
                                   cfg.placement));
@@ -330,7 +338,20 @@ bool Session::step() {
   return true;
 }
 
-void writeSessionYaml(const SessionConfig& cfg, const RunResult& r, const Pose& base) {
+YAML::Node jointLimitsToYaml(const JointLimits& limits, const RobotModel& model) {
+  YAML::Node node;
+  node["file"] = limits.source.string();
+  node["velocity_scaling"] = limits.velocity_scaling;
+  node["acceleration_scaling"] = limits.acceleration_scaling;
+  for (int i = 0; i < kRobotDof; ++i) {
+    const RobotJoint& joint = model.joints()[static_cast<std::size_t>(i)];
+    node["timed_at"][joint.name]["max_velocity"] = joint.max_velocity;
+    node["timed_at"][joint.name]["max_acceleration"] = joint.max_acceleration;
+  }
+  return node;
+}
+
+void writeSessionYaml(const SessionConfig& cfg, const RunResult& r, const Robot& robot) {
   YAML::Node node;
   node["planner"] = cfg.planner.name;
   node["seed"] = cfg.seed;
@@ -341,7 +362,8 @@ void writeSessionYaml(const SessionConfig& cfg, const RunResult& r, const Pose& 
   node["disparity_margin"] = cfg.disparity_margin;
   node["image_width"] = cfg.camera.width();
   node["image_height"] = cfg.camera.height();
-  node["robot_base"] = poseToYaml(base);
+  node["robot_base"] = poseToYaml(robot.model.basePose());
+  node["joint_limits"] = jointLimitsToYaml(robot.limits, robot.model);
   node["views"] = r.views;
   node["candidates"] = r.candidates;
   node["attempts"] = r.attempts;
@@ -368,7 +390,7 @@ RunResult Session::run() {
   writeMapFiles(*map_, cfg_.output);
   writeRunCsv(capture_.file("run.csv"), result_.steps);
   result_.wall_s = wall.seconds();
-  writeSessionYaml(cfg_, result_, robot_->model.basePose());
+  writeSessionYaml(cfg_, result_, *robot_);
   return result_;
 }
 

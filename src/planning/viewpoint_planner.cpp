@@ -2,6 +2,7 @@
 #include <fvp/io/csv.hpp>
 #include <fvp/map/frontiers.hpp>
 #include <fvp/planning/budget.hpp>
+#include <fvp/planning/tour.hpp>
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
@@ -72,6 +73,7 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
                                         unsigned threads, bool fallback) {
   ProposalRound round;
   const CpuStopwatch sampling;
+  if (config_.sampler == SamplerKind::EvenSphere && !even_ordered_) orderEvenSphere(current);
   round.candidates = sample(map, round, fallback);
   round.sampled = round.candidates.size();
   if (workspace) keepInWorkspace(round.candidates, *workspace);
@@ -80,6 +82,18 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
   score(map, camera, current, threads, round.candidates);
   round.gain_seconds = gain.seconds();
   return round;
+}
+
+void ViewpointPlanner::orderEvenSphere(const Pose& current) {
+  std::vector<Eigen::Vector3d> eyes;
+  for (const Candidate& c : even_sphere_) eyes.push_back(c.position());
+  std::vector<Candidate> ordered;
+  for (const std::size_t i : shortTour(current.translation(), eyes)) {
+    ordered.push_back(even_sphere_[i]);
+    ordered.back().index = static_cast<int>(ordered.size()) - 1;
+  }
+  even_sphere_ = std::move(ordered);
+  even_ordered_ = true;
 }
 
 void ViewpointPlanner::roundFinished(const std::optional<Candidate>& executed) {

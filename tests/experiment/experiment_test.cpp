@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
+#include <fvp/experiment/budget_curves.hpp>
+#include <fvp/experiment/budget_prefix.hpp>
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/csv.hpp>
@@ -101,9 +104,11 @@ TEST(Experiment, PoolsPerMethodAndWritesTheTables) {
 
   const CsvTable table = CsvTable::read(results / "table.csv");
   EXPECT_EQ(table.header(), (std::vector<std::string>{"metric", "good", "bad"}));
-  ASSERT_EQ(table.size(), 4u);
+  ASSERT_EQ(table.size(), 5u);
   EXPECT_EQ(table.rows()[0][0], "MP");
   EXPECT_EQ(table.rows()[3][0], "R2");
+  EXPECT_EQ(table.rows()[4][0], "MNI");
+  EXPECT_DOUBLE_EQ(table.number(4, "good"), 1.0);  // one pose a trial
   EXPECT_DOUBLE_EQ(table.number(2, "bad"), bad.mape);
   EXPECT_EQ(CsvTable::read(results / "trials.csv").size(), 6u);
   EXPECT_TRUE(fs::exists(results / "plots" / "good.svg"));
@@ -162,7 +167,71 @@ TEST(Experiment, AFailingTrialIsReportedAndTheRestContinue) {
   EXPECT_EQ(report.trials.size(), 2u);
 }
 
+// Like fakeRun at the largest budget, and at each smaller one a prefix that
+// sized only the first k fruitlets: k = 1, 2, 3 on spindle, central-leader and
+// bi-axis, with k views.
+void fakeBudgetRun(const Trial& trial, const fs::path& folder, const ExperimentOptions& options) {
+  fakeRun(trial, folder, options);
+  const int k = trial.topology == "spindle" ? 1 : trial.topology == "central-leader" ? 2 : 3;
+  for (const double budget : scoredBudgets(options)) {
+    if (budget == runBudget(options)) continue;
+    const fs::path prefix = prefixFolder(folder, budget);
+    fs::create_directories(prefix);
+    fs::copy_file(folder / "ground_truth.yaml", prefix / "ground_truth.yaml");
+    std::vector<SizeRow> sizes = readSizes(folder / "sizes.csv");
+    sizes.resize(static_cast<std::size_t>(k));
+    writeSizes(prefix / "sizes.csv", sizes);
+    writeTextAtomic(prefix / "prefix.yaml", "budget_s: 30\nviews: " + std::to_string(k) + "\n");
+  }
+}
+
+TEST(Experiment, BudgetsGiveCurvesAndATablePerBudget) {
+  const fs::path results = scratch("budgets");
+  ExperimentOptions options = preset("quick");
+  options.methods = {"good"};
+  options.budget_s = 60;
+  options.budgets = {30};
+  EXPECT_EQ(scoredBudgets(options), (std::vector<double>{30, 60}));
+  EXPECT_EQ(runBudget(options), 60);
+  const ExperimentReport report = runExperiment(options, results, fakeBudgetRun);
+  ASSERT_EQ(report.budgets.size(), 2u);
+  // At 30 s the three trials matched 1, 2 and 3 of 4: 25, 50, 75 %.
+  EXPECT_DOUBLE_EQ(report.budgets[0].columns[0].metrics.mp, 50.0);
+  EXPECT_DOUBLE_EQ(report.budgets[0].columns[0].mni, 2.0);
+  EXPECT_DOUBLE_EQ(report.budgets[1].columns[0].metrics.mp, 100.0);
+  EXPECT_DOUBLE_EQ(report.columns[0].metrics.mp, 100.0);  // Table I at --budget
+
+  const CsvTable curves = CsvTable::read(results / "curves.csv");
+  ASSERT_EQ(curves.size(), 2u);
+  EXPECT_DOUBLE_EQ(curves.number(0, "budget_s"), 30);
+  EXPECT_DOUBLE_EQ(curves.number(0, "mp"), 50);
+  EXPECT_DOUBLE_EQ(curves.number(0, "mp_std"), 25);  // sample std of 25, 50, 75
+  EXPECT_DOUBLE_EQ(curves.number(0, "mni_std"), 1);
+  EXPECT_DOUBLE_EQ(curves.number(1, "mp_std"), 0);
+  EXPECT_DOUBLE_EQ(curves.number(1, "mae_mm"), 1.0);
+  for (const char* file : {"tables/table-30s.md", "tables/table-60s.csv", "plots/curves-mp.svg",
+                           "plots/curves-mape.svg"})
+    EXPECT_TRUE(fs::exists(results / file)) << file;
+  const std::string svg = readText(results / "plots" / "curves-mp.svg");
+  EXPECT_NE(svg.find("class=\"curve\""), std::string::npos);
+  EXPECT_NE(svg.find(">good</text>"), std::string::npos);
+  EXPECT_EQ(CsvTable::read(results / "trials.csv").size(), 6u);  // 3 trials x 2 budgets
+}
+
+TEST(BudgetCurves, SpreadIsTheSampleStandardDeviationOfFiniteValues) {
+  const Spread s = spreadOf({2, 4, 4, 4, 5, 5, 7, 9, NAN});
+  EXPECT_EQ(s.n, 8);
+  EXPECT_DOUBLE_EQ(s.mean, 5);
+  EXPECT_NEAR(s.std, std::sqrt(32.0 / 7), 1e-12);
+  EXPECT_EQ(spreadOf({3}).std, 0);
+  EXPECT_TRUE(std::isnan(spreadOf({}).mean));
+}
+
 TEST(ResultsTable, PaperFiguresAreTableOne) {
+  EXPECT_DOUBLE_EQ(*paperMni("fvp"), 7.07);
+  EXPECT_DOUBLE_EQ(*paperMni("rs"), 7.65);
+  EXPECT_DOUBLE_EQ(*paperMni("eds"), 6.0);
+  EXPECT_FALSE(paperMni("nag-fvp"));
   EXPECT_DOUBLE_EQ(paperFigures("fvp")->mape, 6.17);
   EXPECT_DOUBLE_EQ(paperFigures("rvp-hr")->mp, 80.0);
   EXPECT_FALSE(paperFigures("good"));

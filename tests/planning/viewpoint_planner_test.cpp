@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fvp/map/frontiers.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
@@ -139,6 +140,36 @@ TEST(ViewpointPlanner, EvenSphereVisitsInOrderThenIsExhausted) {
   r = planner.propose(map, smallCamera(), current, nullptr);
   EXPECT_TRUE(r.exhausted);
   EXPECT_TRUE(r.candidates.empty());
+}
+
+TEST(ViewpointPlanner, EvenSphereIsVisitedInTheShortestOrderFromTheFirstPose) {
+  fvp::PlannerConfig config;
+  config.sampler = fvp::SamplerKind::EvenSphere;
+  config.gain_kind = fvp::GainKind::None;
+  config.sampling.sphere_points = 6;
+  const fvp::DualMap map(region());
+  fvp::ViewpointPlanner planner(config, region(), Eigen::Vector3d(0, -1, 0), 0);
+  const fvp::Pose current =
+      fvp::lookAt(region().center + Eigen::Vector3d(0.2, -0.3, 0.1), region().center);
+  const fvp::ProposalRound r = planner.propose(map, smallCamera(), current, nullptr);
+  ASSERT_EQ(r.candidates.size(), 6u);
+  std::vector<Eigen::Vector3d> eyes;
+  for (const auto& c : r.candidates) eyes.push_back(c.position());
+  const auto length = [&](const std::vector<int>& order) {
+    double sum = 0;
+    Eigen::Vector3d at = current.translation();
+    for (int i : order) {
+      sum += (eyes[static_cast<std::size_t>(i)] - at).norm();
+      at = eyes[static_cast<std::size_t>(i)];
+    }
+    return sum;
+  };
+  std::vector<int> order = {0, 1, 2, 3, 4, 5};
+  const double visited = length(order);  // candidates come in visiting order
+  double shortest = visited;
+  while (std::next_permutation(order.begin(), order.end())) shortest = std::min(shortest, length(order));
+  EXPECT_NEAR(visited, shortest, 1e-12);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.candidates[static_cast<std::size_t>(i)].index, i);
 }
 
 TEST(ViewpointPlanner, SameSeedSameProposals) {

@@ -21,27 +21,40 @@ namespace fvp::experiment {
 using TrialRunner = std::function<void(const Trial& trial, const std::filesystem::path& folder,
                                        const ExperimentOptions& options)>;
 
-/// What one finished trial gave.
+/// What one finished trial gave at one budget.
 struct TrialResult {
   Trial trial;
+  double budget_s = 0;
   Evaluation evaluation;
   Metrics metrics;
   int views = 0;
 };
 
-/// Reads a finished trial back from its folder (sizes.csv + ground_truth.yaml).
-TrialResult readTrialResult(const Trial& trial, const std::filesystem::path& folder);
+/// Reads a finished trial back from its folder (sizes.csv + ground_truth.yaml;
+/// views from prefix.yaml, session.yaml or the poses), scored at `budget_s`.
+TrialResult readTrialResult(const Trial& trial, const std::filesystem::path& folder,
+                            double budget_s);
+
+/// One Table I: every method's pooled metrics at one budget.
+struct BudgetTable {
+  double budget_s = 0;
+  std::vector<MethodColumn> columns;  // in options.methods order
+};
 
 struct ExperimentReport {
-  std::vector<TrialResult> trials;    // finished trials, in plan order
-  std::vector<MethodColumn> columns;  // pooled per method, in options.methods order
+  std::vector<TrialResult> trials;    // finished trials at options.budget_s, in plan order
+  std::vector<MethodColumn> columns;  // Table I at options.budget_s
+  std::vector<BudgetTable> budgets;   // every scored budget, ascending
   std::vector<std::string> failures;  // "method scene: error" of trials that failed
 };
 
 /// Runs the plan's missing trials with `runner`, `options.jobs` at a time,
 /// showing a progress bar on stderr, then pools and writes RESULTS/table.md,
-/// table.csv, trials.csv and one predicted-vs-true plot per method
-/// (plots/<method>.svg). A failing trial is reported and skipped.
+/// table.csv (Table I at options.budget_s), trials.csv (a row per trial and
+/// scored budget) and one predicted-vs-true plot per method
+/// (plots/<method>.svg). With options.budgets also tables/table-<t>.md and
+/// .csv per budget, curves.csv and plots/curves-mp.svg, curves-mape.svg.
+/// A failing trial is reported and skipped.
 ExperimentReport runExperiment(const ExperimentOptions& options,
                                const std::filesystem::path& results, const TrialRunner& runner);
 

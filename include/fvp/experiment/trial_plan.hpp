@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,15 @@ struct ExperimentOptions {
   std::vector<std::string> methods = tableMethods();
   std::vector<std::string> topologies = {"spindle", "central-leader", "bi-axis"};
   int trials = 16;                        // per topology
-  double budget_s = 120;                  // planning + execution budget per trial
+  double budget_s = 120;                  // planning + execution budget of Table I
+  /// More budgets to score every trial at (curves.csv, a Table I each). A
+  /// trial runs once, at the largest budget, and is sized on the prefix of
+  /// its frames within each smaller one (fvp/experiment/budget_prefix.hpp).
+  std::vector<double> budgets;
+  /// MoveIt joint_limits.yaml of the robot; empty: the session's default.
+  std::filesystem::path joint_limits;
+  /// Seconds charged per capture; none: the session's default.
+  std::optional<double> capture_latency_s;
   int jobs = 2;                           // trials run at once
   std::uint64_t seed = 2023;              // base seed: scene seeds derive from it
   std::string compute_time = "measured";  // how planner compute is charged
@@ -27,6 +36,11 @@ struct ExperimentOptions {
   /// it a finished trial keeps its tables, poses, maps and logs.
   bool keep_frames = false;
 };
+
+/// Every budget scored, ascending and distinct: budget_s and budgets.
+std::vector<double> scoredBudgets(const ExperimentOptions& options);
+/// The budget each trial runs at: the largest scored one.
+double runBudget(const ExperimentOptions& options);
 
 /// "paper": 3 topologies x 16 trials, 120 s (Table I). "quick": 3 topologies x
 /// 1 trial. fvp::Error on another name.

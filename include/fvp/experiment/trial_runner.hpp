@@ -26,6 +26,10 @@ struct TrialSettings {
 void runTrial(const Trial& trial, const std::filesystem::path& folder,
               const ExperimentOptions& options, const TrialSettings& settings);
 
+/// Removes the rasters (images, disparities, masks) of a sized capture
+/// folder; its tables, poses, maps and logs are small and stay.
+void dropFrames(const std::filesystem::path& folder);
+
 /// The workspace tree shipped in data/robots/workspace.bt.
 std::shared_ptr<const WorkspaceTree> defaultWorkspace();
 

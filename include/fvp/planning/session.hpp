@@ -27,6 +27,7 @@
 #include <fvp/planning/planner_config.hpp>
 #include <fvp/planning/robot_setup.hpp>
 #include <fvp/planning/run_log.hpp>
+#include <fvp/robot/joint_limits.hpp>
 #include <fvp/robot/motion_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
 #include <fvp/sim/renderer.hpp>
@@ -63,6 +64,9 @@ struct SessionConfig {
   double disparity_margin = 0.01;
 
   std::filesystem::path urdf;  // empty: data/robots/ur5_slider.urdf
+  /// MoveIt joint_limits.yaml timing every trajectory; empty: the one beside
+  /// the URDF (data/robots/joint_limits.yaml, the paper author's UR5 limits).
+  std::filesystem::path joint_limits;
   RobotPlacement placement;
   /// A prebuilt workspace tree (robot base frame); null: built at the start
   /// from workspace_samples random configurations at workspace_resolution.

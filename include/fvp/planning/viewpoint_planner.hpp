@@ -64,12 +64,17 @@ class ViewpointPlanner {
   void score(const DualMap& map, const StereoCamera& camera, const Pose& current, unsigned threads,
              std::vector<Candidate>& candidates) const;
 
+  /// EDS visits its sphere in the shortest open tour from the first pose it
+  /// plans from (fvp/planning/tour.hpp), not in spiral order.
+  void orderEvenSphere(const Pose& current);
+
   PlannerConfig config_;
   AttentionRegion attention_;
   Eigen::Vector3d robot_side_;
   Rng rng_;
   std::vector<Candidate> even_sphere_;  // EDS sequence
   std::size_t next_even_ = 0;           // EDS: next index to visit
+  bool even_ordered_ = false;           // EDS: sequence put in tour order
 };
 
 }  // namespace fvp

@@ -95,6 +95,8 @@ class RobotModel {
   JointVector velocityLimits() const;
   JointVector accelerationLimits() const;
   void setAccelerationLimits(const JointVector& limits);
+  /// Replaces the URDF's velocity limits (e.g. from a JointLimits file); all positive.
+  void setVelocityLimits(const JointVector& limits);
   /// Every joint within [lower - tolerance, upper + tolerance].
   bool withinLimits(const JointVector& q, double tolerance = 1e-9) const;
   /// Uniform within the position limits.
