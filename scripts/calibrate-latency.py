@@ -3,7 +3,7 @@
 
 The paper's RS took 7.65 images per 2-minute trial. With the robot at the paper author's joint
 limits (data/robots/joint_limits.yaml), this script runs RS on calibration scenes of its own
-seeds (never the experiment presets' scenes) with no capture latency and a long budget, then
+seeds (never the experiment presets' scenes) with no capture latency, then
 replays each session's run.csv: with latency L every capture costs L more, and a session at
 budget B stops before the first move it cannot pay for, so the images it takes within B follow
 from the charged seconds of each step. It prints the mean images per trial for each L and the
@@ -66,10 +66,13 @@ def main():
     parser.add_argument("--seeds", default="9001-9006", type=seeds)
     parser.add_argument("--planner", default="rs")
     parser.add_argument("--budget", default=120.0, type=float)
-    parser.add_argument("--long-budget", default=480.0, type=float)
+    parser.add_argument("--long-budget", default=None, type=float)
     parser.add_argument("--target", default=7.65, type=float)
     parser.add_argument("--jobs", default=2, type=int)
     args = parser.parse_args()
+    # Latency only adds cost, so a session at the budget with none holds every step that a
+    # session with latency takes within it.
+    args.long_budget = args.long_budget or args.budget
     with ThreadPoolExecutor(args.jobs) as pool:
         folders = list(pool.map(lambda p: session(args, *p), enumerate(args.seeds)))
     print(f"{args.planner} on {len(folders)} calibration scenes, budget {args.budget:g} s")

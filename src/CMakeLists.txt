@@ -25,12 +25,8 @@ fvp_add_module(sizing
   PUBLIC fvp::io fvp::perception
   PRIVATE Ceres::ceres Boost::graph opencv_imgproc yaml-cpp
   FIND OpenCV)
-fvp_add_module(sim
-  PUBLIC fvp::io
-  PRIVATE embree apriltag::apriltag yaml-cpp opencv_imgproc Threads::Threads
-  FIND OpenCV)
 fvp_add_module(planning
-  PUBLIC fvp::map fvp::robot fvp::perception fvp::sim fvp::sizing
+  PUBLIC fvp::map fvp::robot fvp::perception
   PRIVATE yaml-cpp Threads::Threads
   FIND octomap OpenCV)
 # Where findDataFile looks for configs/ and robots/: the source tree, then the
@@ -43,9 +39,15 @@ if(TARGET fvp_planning)
       FVP_PLANNING_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/fvp")
   endif()
 endif()
+# The simulator: scenes, rendering, and the simulated closed loop (its
+# camera implements fvp::planning's Camera).
+fvp_add_module(sim
+  PUBLIC fvp::io fvp::planning
+  PRIVATE embree apriltag::apriltag yaml-cpp opencv_imgproc Threads::Threads
+  FIND octomap OpenCV)
 # The Table I experiment harness (fvp-experiment).
 fvp_add_module(experiment
-  PUBLIC fvp::planning fvp::sizing
+  PUBLIC fvp::sim fvp::sizing
   PRIVATE Threads::Threads
   FIND octomap OpenCV)
 # The umbrella: everything.

@@ -62,6 +62,7 @@ void Args::parse(int argc, char** argv) {
       throw UsageError("option --" + name + " takes no value");
     }
     values_[name] = value;
+    given_.insert(name);
   }
   const int n = static_cast<int>(positional_.size());
   if (n < min_positional_)
@@ -70,6 +71,7 @@ void Args::parse(int argc, char** argv) {
 }
 
 bool Args::has(const std::string& name) const { return values_.count(name) > 0; }
+bool Args::given(const std::string& name) const { return given_.count(name) > 0; }
 
 std::string Args::get(const std::string& name) const {
   const auto it = values_.find(name);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@ class Args {
   void parse(int argc, char** argv);
 
   bool has(const std::string& name) const;  // flag given, or option given/defaulted
+  bool given(const std::string& name) const;  // on the command line, not defaulted
   std::string get(const std::string& name) const;
   double number(const std::string& name) const;
   long integer(const std::string& name) const;
@@ -52,6 +54,7 @@ class Args {
   std::vector<std::string> order_;
   std::map<std::string, Spec> specs_;
   std::map<std::string, std::string> values_;
+  std::set<std::string> given_;
   std::vector<std::string> positional_;
 };
 

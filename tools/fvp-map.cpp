@@ -38,7 +38,7 @@ Settings settings(const fvp::cli::Args& args) {
   s.map.max_range = args.number("max-range");
   if (!(s.map.coarse_resolution > 0) || !(s.map.fine_resolution > 0))
     throw fvp::cli::UsageError("resolutions must be positive");
-  s.cloud.max_range = s.map.max_range > 0 ? s.map.max_range : 1e9;
+  s.cloud.max_range = s.map.rangeLimit();
   s.cloud.stride = static_cast<int>(args.integer("stride"));
   if (s.cloud.stride < 1) throw fvp::cli::UsageError("--stride must be >= 1");
   if (args.has("attention")) s.attention = args.get("attention");

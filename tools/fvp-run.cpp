@@ -2,8 +2,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fvp/core/error.hpp>
-#include <fvp/planning/session.hpp>
+#include <fvp/io/csv.hpp>
 #include <fvp/sim/scene.hpp>
+#include <fvp/sim/sim_session.hpp>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
         .option("fixed-costs", "0.05,0.5,0.3,0.2",
                 "with --compute-time fixed: seconds per sampling round, IG round, motion "
                 "attempt, map update")
-        .option("capture-latency", "1", "seconds charged per capture")
+        .option("capture-latency", fvp::formatNumber(fvp::SessionConfig{}.capture_latency_s),
+                "seconds charged per capture (calibrated: docs/design.md#capture-latency)")
         .option("joint-limits", "",
                 "MoveIt joint_limits.yaml timing the robot's trajectories (default: the one "
                 "beside the URDF, data/robots/joint_limits.yaml)")
@@ -138,8 +140,9 @@ int main(int argc, char** argv) {
     if (args.has("joint-limits")) config.joint_limits = args.get("joint-limits");
     config.seed = static_cast<std::uint64_t>(seed);
     config.camera = fvp::StereoCamera::fieldDefault().scaled(scale);
-    config.render.wind = !args.has("no-wind");
-    config.render.noise = !args.has("no-noise");
+    fvp::sim::SessionOptions sim;
+    sim.render.wind = !args.has("no-wind");
+    sim.render.noise = !args.has("no-noise");
     config.cloud_stride = static_cast<int>(stride);
     config.disparity_margin = args.number("disparity-margin");
     config.write_right_images = args.has("right-images");
@@ -155,13 +158,13 @@ int main(int argc, char** argv) {
     const fvp::sim::Scene scene = fvp::sim::readScene(args.get("scene"));
     config.workspace = workspaceTree(args.has("workspace") ? args.get("workspace") : "", config);
 
-    const fvp::RunResult r = fvp::runSession(scene, config);
+    const fvp::RunResult r = fvp::runSession(scene, config, sim);
     std::fprintf(stderr,
                  "fvp-run: %s: %d views, %zu candidates evaluated, %d motion attempts, budget "
                  "%.1f/%.1f s (%s), unknown in the Attention Region %.1f -> %.1f cm^3, wall "
                  "%.0f s\n",
                  config.planner.name.c_str(), r.views, r.candidates, r.attempts, r.budget_used_s,
-                 r.budget_s, r.stop_reason.c_str(), r.initial_unknown_m3 * 1e6,
+                 r.budget_s, fvp::toString(r.stop_reason), r.initial_unknown_m3 * 1e6,
                  r.final_unknown_m3 * 1e6, r.wall_s);
     return 0;
   });

@@ -85,23 +85,19 @@ TagBitmap tagBitmap(const std::string& family_name, int id) {
   return bitmap;
 }
 
-std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,
-                                     const Pose& camera_pose, const TagOptions& options) {
-  if (image.empty() || image.depth() != CV_8U) throw Error("AprilTag: image must be 8-bit");
-  if (!(options.size_m > 0)) throw Error("AprilTag: tag size must be positive");
-  cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else
-    grey = image.isContinuous() ? image : image.clone();
+namespace {
 
+// One libapriltag pass over a grey image at `decimate`; detections above the
+// margin, unsorted.
+std::vector<TagDetection> detectAt(const cv::Mat& grey, double decimate, const StereoCamera& camera,
+                                   const Pose& camera_pose, const TagOptions& options) {
   const Family family = familyByName(options.family);
   std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> tag_family(family.create(),
                                                                               family.destroy);
   std::unique_ptr<apriltag_detector_t, void (*)(apriltag_detector_t*)> detector(
       apriltag_detector_create(), apriltag_detector_destroy);
   apriltag_detector_add_family(detector.get(), tag_family.get());
-  detector->quad_decimate = static_cast<float>(options.decimate);
+  detector->quad_decimate = static_cast<float>(decimate);
   detector->quad_sigma = static_cast<float>(options.sigma);
   detector->nthreads = std::max(options.threads, 1);
   detector->refine_edges = true;
@@ -116,6 +112,24 @@ std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& c
     detections.push_back(toDetection(det, camera, camera_pose, options));
   }
   apriltag_detections_destroy(found);
+  return detections;
+}
+
+}  // namespace
+
+std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,
+                                     const Pose& camera_pose, const TagOptions& options) {
+  if (image.empty() || image.depth() != CV_8U) throw Error("AprilTag: image must be 8-bit");
+  if (!(options.size_m > 0)) throw Error("AprilTag: tag size must be positive");
+  cv::Mat grey;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = image.isContinuous() ? image : image.clone();
+
+  std::vector<TagDetection> detections = detectAt(grey, options.decimate, camera, camera_pose, options);
+  if (detections.empty() && options.retry_full_resolution && options.decimate > 1)
+    detections = detectAt(grey, 1.0, camera, camera_pose, options);
   std::sort(detections.begin(), detections.end(),
             [](const auto& a, const auto& b) { return a.decision_margin > b.decision_margin; });
   return detections;

@@ -1,26 +1,25 @@
-// The closed-loop session (see session.hpp). The loop itself is runLoop; the
-// pieces around it set up the robot, the simulated camera and the output.
+// The closed-loop session (see session.hpp): begin on the first frame, then
+// plan() and integrate() in turn. State holds everything a session carries
+// from one step to the next, which is what save() writes (session_state.cpp).
 #include <algorithm>
 #include <cmath>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/capture_folder.hpp>
-#include <fvp/io/ground_truth_io.hpp>
-#include <fvp/io/image_io.hpp>
 #include <fvp/map/map_files.hpp>
 #include <fvp/perception/point_cloud.hpp>
 #include <fvp/perception/target_cluster.hpp>
+#include <fvp/planning/frame_perception.hpp>
 #include <fvp/planning/session.hpp>
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/collision_checker.hpp>
-#include <fvp/robot/inverse_kinematics.hpp>
+#include <fvp/robot/joint_limits.hpp>
 #include <limits>
-#include <optional>
 
 #include "collision_environment.hpp"
-#include "sim_camera.hpp"
+#include "session_state.hpp"
 
 namespace fvp {
 namespace {
@@ -34,13 +33,18 @@ constexpr int kGiveUpAfterRounds = 12;
 /// rest of the session.
 constexpr int kRelaxAfterRounds = 4;
 
-void prepareOutput(const std::filesystem::path& output) {
+/// The output capture folder: new, or the robot's own with frames_in_folder.
+CaptureFolder openOutput(const SessionConfig& config) {
+  const std::filesystem::path& output = config.output;
   if (output.empty()) throw Error("session: no output folder");
   if (std::filesystem::exists(output) && !std::filesystem::is_directory(output))
     throw Error(output, "exists and is not a folder");
-  if (std::filesystem::exists(output) && !CaptureFolder::open(output).frames().empty())
+  if (!config.frames_in_folder && std::filesystem::exists(output) &&
+      !CaptureFolder::open(output).frames().empty())
     throw Error(output, "already holds frames; choose a new folder");
+  if (config.frames_in_folder) return CaptureFolder::open(output);
   std::filesystem::create_directories(output);
+  return CaptureFolder::create(output, config.camera);
 }
 
 /// The nearest depth a variant plans to see the target from.
@@ -56,345 +60,286 @@ double nearestPlannedDepth(const PlannerConfig& p) {
   }
 }
 
-/// The simulated robot. Not movable: the checker and planner keep references
-/// to the model.
-struct Robot {
-  Robot(const sim::Scene& scene, const SessionConfig& cfg);
-  Robot(const Robot&) = delete;
-  Robot& operator=(const Robot&) = delete;
-
-  Pose cameraPose() const { return model.cameraPose(q); }
-
-  RobotModel model;
-  JointLimits limits;  // as read; the model's joints carry them scaled
-  WorkspaceTree workspace;
-  std::unique_ptr<MotionPlanner> motion;
-  JointVector q = JointVector::Zero();
-  std::shared_ptr<const octomap::OcTree> environment;
-};
-
-std::filesystem::path urdfOf(const SessionConfig& cfg) {
-  return cfg.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : cfg.urdf;
+SgbmOptions sessionSgbm(const SessionConfig& config) {
+  SgbmOptions sgbm;
+  sgbm.num_disparities =
+      disparitiesForDepth(config.camera, nearestPlannedDepth(config.planner) - 0.03);
+  return sgbm;
 }
 
-JointLimits jointLimitsOf(const SessionConfig& cfg) {
-  return JointLimits::load(cfg.joint_limits.empty() ? jointLimitsBeside(urdfOf(cfg))
-                                                    : cfg.joint_limits);
+}  // namespace
+
+StopReason parseStopReason(const std::string& name, const std::filesystem::path& file) {
+  for (const StopReason r : {StopReason::kNone, StopReason::kBudget, StopReason::kExhausted,
+                             StopReason::kConverged, StopReason::kUnreachable})
+    if (name == toString(r)) return r;
+  throw Error(file, "unknown stop reason '" + name + "'");
 }
 
-Robot::Robot(const sim::Scene& scene, const SessionConfig& cfg)
-    : model(RobotModel::load(urdfOf(cfg))), limits(jointLimitsOf(cfg)) {
-  limits.applyTo(model);
-  const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
-  model.setBasePose(robotBasePose(model, cluster.center(scene.fruitlets), -Eigen::Vector3d::UnitY(),
-                                  cfg.placement));
-  workspace = cfg.workspace
-                  ? *cfg.workspace
-                  : buildSessionWorkspace(model, cfg.workspace_samples, cfg.workspace_resolution);
+const char* toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::kNone:
+      return "";
+    case StopReason::kBudget:
+      return "budget";
+    case StopReason::kExhausted:
+      return "exhausted";
+    case StopReason::kConverged:
+      return "converged";
+    case StopReason::kUnreachable:
+      return "unreachable";
+  }
+  return "";
+}
+
+SessionState::SessionState(const SessionConfig& cfg, RobotModel robot)
+    : config(cfg),
+      model(std::move(robot)),
+      budget(cfg.budget_s, cfg.compute_time, cfg.fixed_costs),
+      capture(openOutput(cfg)),
+      perception(cfg.camera, sessionSgbm(cfg)) {
+  workspace = cfg.workspace ? *cfg.workspace
+                            : buildSessionWorkspace(model, cfg.workspace_samples,
+                                                    cfg.workspace_resolution);
   workspace.setBasePose(model.basePose());
   CollisionChecker checker(model);
   checker.setGroundPlane(0.0);
   motion = std::make_unique<MotionPlanner>(checker);
+  result.output = cfg.output;
+  result.budget_s = cfg.budget_s;
 }
 
-/// The initial views tried, in order: in front of the target cluster at the
-/// configured distance, then farther, then swung sideways and up/down about
-/// the cluster (leaves may hide it from straight ahead).
-std::vector<Pose> initialViews(const sim::Scene& scene, double distance) {
-  const sim::Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
-  const Eigen::Vector3d target = cluster.center(scene.fruitlets);
-  std::vector<Pose> views;
-  for (double d : {distance, distance + 0.07, distance + 0.14})
-    views.push_back(sim::frontalView(scene, d));
-  const double kSwing = 0.4;  // radians
-  for (double d : {distance, distance + 0.1})
-    for (const auto& [yaw, pitch] : std::vector<std::pair<double, double>>{{kSwing, 0},
-                                                                           {-kSwing, 0},
-                                                                           {0, kSwing},
-                                                                           {0, -kSwing},
-                                                                           {kSwing, kSwing},
-                                                                           {-kSwing, kSwing},
-                                                                           {kSwing, -kSwing},
-                                                                           {-kSwing, -kSwing}}) {
-      const Eigen::Vector3d dir(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch),
-                                std::sin(pitch));
-      views.push_back(lookAt(target + d * dir, target));
-    }
-  return views;
-}
-
-class Session {
- public:
-  Session(const sim::Scene& scene, const SessionConfig& cfg)
-      : scene_(scene),
-        cfg_(cfg),
-        budget_(cfg.budget_s, cfg.compute_time, cfg.fixed_costs),
-        robot_(std::make_unique<Robot>(scene, cfg)),
-        capture_(CaptureFolder::create(cfg.output, cfg.camera)),
-        rng_(cfg.seed) {
-    SgbmOptions sgbm;
-    sgbm.num_disparities = disparitiesForDepth(cfg.camera, nearestPlannedDepth(cfg.planner) - 0.03);
-    camera_.emplace(scene, cfg.camera, cfg.render, sgbm, Rng(cfg.seed).fork(1));
+void SessionState::startMap(const AttentionRegion& attention) {
+  result.attention = attention;
+  if (config.disparity_margin >= 0) {
+    // Disparities of points beyond the integration range are of no use.
+    const double fb = config.camera.fx() * config.camera.baseline();
+    perception.focusOn(attention, config.disparity_margin,
+                       16 * static_cast<int>(std::floor(fb / config.planner.map.rangeLimit() / 16.0)));
   }
-
-  RunResult run();
-
- private:
-  void initialView();
-  bool step();
-  /// Integrates a captured frame, writes it and fills the record's map fields.
-  void integrate(const SimFrame& frame, StepRecord& record);
-  void refreshEnvironment();
-  void finish(StepRecord record);
-  std::uint64_t nextMotionSeed() { return rng_.fork(++motion_stream_).next(); }
-
-  const sim::Scene& scene_;
-  const SessionConfig& cfg_;
-  Budget budget_;
-  std::unique_ptr<Robot> robot_;
-  CaptureFolder capture_;
-  Rng rng_;
-  std::uint64_t motion_stream_ = 1000;
-  std::optional<SimCamera> camera_;
-  std::optional<DualMap> map_;
-  std::optional<ViewpointPlanner> planner_;
-  bool relaxed_ = false;  // the utility threshold no longer applies (kRelaxAfterRounds)
-  RunResult result_;
-  int frame_ = 0;
-  double last_map_update_s_ = 0;
-};
-
-void Session::refreshEnvironment() {
-  robot_->environment = collisionOctree(*map_);
-  robot_->motion->checker().setEnvironment(robot_->environment);
+  map.emplace(attention, config.planner.map);
 }
 
-void Session::integrate(const SimFrame& frame, StepRecord& record) {
+void SessionState::startPlanner(const Pose& first_view) {
+  Eigen::Vector3d side = first_view.translation() - result.attention.center;
+  side.z() = 0;
+  planner.emplace(config.planner, result.attention, side, Rng(config.seed).fork(3).next());
+}
+
+void SessionState::refreshEnvironment() {
+  environment = collisionOctree(*map);
+  motion->checker().setEnvironment(environment);
+}
+
+void SessionState::integrate(CameraFrame frame, StepRecord& record) {
+  const bool had_disparity = !frame.disparity.empty(), had_mask = !frame.mask.empty();
+  record.perception_wall_s = perception.complete(frame);
   CloudOptions cloud_options;
-  cloud_options.stride = std::max(1, cfg_.cloud_stride);
-  cloud_options.max_range = cfg_.planner.map.max_range > 0 ? cfg_.planner.map.max_range : 1e9;
+  cloud_options.stride = std::max(1, config.cloud_stride);
+  cloud_options.max_range = config.planner.map.rangeLimit();
   const Stopwatch cloud_time;
   const FrameCloud cloud =
-      cloudFromFrame(frame.disparity, frame.mask, frame.pose, cfg_.camera, cloud_options);
-  const double cloud_wall_s = cloud_time.seconds();
+      cloudFromFrame(frame.disparity, frame.mask, frame.pose, config.camera, cloud_options);
+  record.perception_wall_s += cloud_time.seconds();
   const CpuStopwatch update;
-  map_->insert(LabeledCloud{cloud.points, cloud.roi, cloud.origin});
+  map->insert(LabeledCloud{cloud.points, cloud.roi, cloud.origin});
   refreshEnvironment();
-  last_map_update_s_ = budget_.cost(Phase::MapUpdate, update.seconds());
-  record.map_update_s = budget_.charge(Phase::MapUpdate, update.seconds());
+  last_map_update_s = budget.cost(Phase::MapUpdate, update.seconds());
+  record.map_update_s = budget.charge(Phase::MapUpdate, update.seconds());
 
-  record.render_wall_s = frame.render_wall_s;
-  record.perception_wall_s = frame.perception_wall_s + cloud_wall_s;
+  record.render_wall_s = frame.capture_wall_s;
   const Stopwatch writing;
-  record.frame = frame_;
-  capture_.writePose(frame_, frame.pose);
-  capture_.writeLeftImage(frame_, frame.left);
-  if (cfg_.write_right_images) capture_.writeRightImage(frame_, frame.right);
-  capture_.writeDisparity(frame_, frame.disparity);
-  capture_.writeMask(frame_, frame.mask);
+  record.frame = frame_count;
+  if (!config.frames_in_folder) {
+    capture.writePose(frame_count, frame.pose);
+    capture.writeLeftImage(frame_count, frame.left);
+    if (config.write_right_images && !frame.right.empty())
+      capture.writeRightImage(frame_count, frame.right);
+  }
+  if (!config.frames_in_folder || !had_disparity) capture.writeDisparity(frame_count, frame.disparity);
+  if (!config.frames_in_folder || !had_mask) capture.writeMask(frame_count, frame.mask);
   record.write_wall_s = writing.seconds();
-  ++frame_;
-  ++result_.views;
+  ++frame_count;
+  ++result.views;
   record.pose = frame.pose;
-  record.unknown_m3 = map_->unknownVolumeInAttention();
+  record.unknown_m3 = map->unknownVolumeInAttention();
 }
 
-void Session::finish(StepRecord record) {
-  record.budget_used_s = budget_.used();
-  result_.steps.push_back(record);
-  if (cfg_.progress) cfg_.progress(record, budget_);
+void SessionState::finishStep(StepRecord record) {
+  record.budget_used_s = budget.used();
+  result.steps.push_back(record);
+  if (config.progress) config.progress(record, budget);
 }
 
-void Session::initialView() {
-  // The operator's placement: reaching and trying the initial views is not
-  // charged; the first that is reachable and shows the tag and a cluster is used.
-  const InverseKinematics ik(robot_->model);
-  std::optional<SimFrame> found;
-  std::string why = "no initial view is reachable";
-  for (const Pose& view : initialViews(scene_, cfg_.initial_distance)) {
-    const IkResult r = ik.solve(view, JointVector::Zero(), &robot_->motion->checker());
-    if (!r.ok()) continue;
-    robot_->q = r.joints;
-    SimFrame frame = camera_->capture(robot_->cameraPose());
-    try {
-      result_.attention =
-          extractAttentionRegion(frame.left, frame.disparity, frame.mask, frame.pose, cfg_.camera);
-      found = std::move(frame);
+/// Samples and scores one round, then tries its candidates best first with
+/// IK and motion planning; the move found, if any.
+std::optional<Move> SessionState::tryRound(StepRecord& record, int idle_rounds, bool& tried_any) {
+  // Once nothing was worth its travel for a while, informative views are
+  // used up for good: from then on the most informative view is taken
+  // whatever its cost, so the budget still buys views.
+  if (idle_rounds >= kRelaxAfterRounds) relaxed = true;
+  const Pose current = model.cameraPose(joints);
+  ProposalRound round = planner->propose(*map, config.camera, current, &workspace, config.threads,
+                                         idle_rounds >= kFallbackAfterRounds);
+  ++record.rounds;
+  record.sampling_s += budget.charge(Phase::Sampling, round.sampling_seconds);
+  if (round.exhausted) {
+    result.stop_reason = StopReason::kExhausted;
+    return std::nullopt;
+  }
+  if (!round.candidates.empty()) record.gain_s += budget.charge(Phase::Gain, round.gain_seconds);
+  record.candidates += round.candidates.size();
+  record.sampled += round.sampled;
+  record.targets = round.targets;
+  record.fallback = round.fallback;
+  if (relaxed)
+    for (Candidate& c : round.candidates) setRelaxedUtility(c);
+  UtilityHeap heap(std::move(round.candidates));
+  const double threshold =
+      relaxed ? -std::numeric_limits<double>::infinity() : planner->threshold();
+  std::optional<Move> move;
+  for (int attempts = 0; attempts < config.planner.max_attempts && !budget.spent();) {
+    std::optional<Candidate> candidate = heap.popAbove(threshold);
+    if (!candidate) break;
+    tried_any = true;
+    ++attempts;
+    ++record.attempts;
+    PlanOptions options = config.motion;
+    options.seed = Rng(config.seed).fork(++motion_stream).next();
+    const CpuStopwatch planning;
+    PlanResult attempt = motion->planToPose(joints, candidate->pose, options);
+    record.motion_s += budget.charge(Phase::Motion, planning.seconds());
+    if (attempt.ok()) {
+      move = Move{std::move(*candidate), std::move(attempt.trajectory), attempt.goal};
       break;
-    } catch (const Error& e) {
-      why = e.problem();
-      writeImage(cfg_.output / "initial_view_failed.png", frame.left);
     }
   }
-  if (!found) throw Error("session: initial view: " + why);
-  std::filesystem::remove(cfg_.output / "initial_view_failed.png");
-  const SimFrame& frame = *found;
-  capture_.writeAttention(result_.attention);
-  if (cfg_.disparity_margin >= 0) {
-    // Disparities of points beyond the integration range are of no use.
-    const double range = cfg_.planner.map.max_range > 0 ? cfg_.planner.map.max_range : 1e9;
-    const double fb = cfg_.camera.fx() * cfg_.camera.baseline();
-    camera_->focusOn(result_.attention, cfg_.disparity_margin,
-                     16 * static_cast<int>(std::floor(fb / range / 16.0)));
-  }
-  map_.emplace(result_.attention, cfg_.planner.map);
-  result_.initial_unknown_m3 = map_->unknownVolumeInAttention();
-  Eigen::Vector3d side = frame.pose.translation() - result_.attention.center;
-  side.z() = 0;
-  planner_.emplace(cfg_.planner, result_.attention, side, Rng(cfg_.seed).fork(3).next());
-
-  StepRecord record;
-  record.capture_s = budget_.charge(Phase::Capture, cfg_.capture_latency_s);
-  integrate(frame, record);
-  finish(record);
+  planner->roundFinished(move ? std::optional<Candidate>(move->candidate) : std::nullopt);
+  return move;
 }
 
-/// One planning step; false when the session is over (result_.stop_reason set).
-bool Session::step() {
+std::optional<Move> SessionState::plan() {
+  if (result.stop_reason != StopReason::kNone) return std::nullopt;
   StepRecord record;
-  record.step = static_cast<int>(result_.steps.size());
-  std::optional<Candidate> chosen;
-  PlanResult plan;
-  int idle_rounds = 0;
+  record.step = static_cast<int>(result.steps.size());
+  std::optional<Move> move;
   bool tried_any = false;  // some candidate was above the threshold
-  while (!chosen) {
-    if (budget_.spent()) {
-      result_.stop_reason = "budget";
-      break;
-    }
-    const bool fallback = idle_rounds >= kFallbackAfterRounds;
-    // Once nothing was worth its travel for a while, informative views are
-    // used up for good: from then on the most informative view is taken
-    // whatever its cost, so the budget still buys views.
-    if (idle_rounds >= kRelaxAfterRounds) relaxed_ = true;
-    ProposalRound round = planner_->propose(*map_, cfg_.camera, robot_->cameraPose(),
-                                            &robot_->workspace, cfg_.threads, fallback);
-    ++record.rounds;
-    record.sampling_s += budget_.charge(Phase::Sampling, round.sampling_seconds);
-    if (round.exhausted) {
-      result_.stop_reason = "exhausted";
-      break;
-    }
-    if (!round.candidates.empty()) record.gain_s += budget_.charge(Phase::Gain, round.gain_seconds);
-    record.candidates += round.candidates.size();
-    record.sampled += round.sampled;
-    record.targets = round.targets;
-    record.fallback = round.fallback;
-    if (relaxed_)
-      for (Candidate& c : round.candidates) setRelaxedUtility(c);
-    UtilityHeap heap(std::move(round.candidates));
-    const double threshold =
-        relaxed_ ? -std::numeric_limits<double>::infinity() : planner_->threshold();
-    int attempts = 0;
-    while (attempts < cfg_.planner.max_attempts && !budget_.spent()) {
-      std::optional<Candidate> candidate = heap.popAbove(threshold);
-      if (!candidate) break;
-      tried_any = true;
-      ++attempts;
-      PlanOptions options = cfg_.motion;
-      options.seed = nextMotionSeed();
-      const CpuStopwatch planning;
-      PlanResult attempt = robot_->motion->planToPose(robot_->q, candidate->pose, options);
-      record.motion_s += budget_.charge(Phase::Motion, planning.seconds());
-      if (attempt.ok()) {
-        chosen = std::move(candidate);
-        plan = std::move(attempt);
-        break;
-      }
-    }
-    record.attempts += attempts;
-    planner_->roundFinished(chosen);
-    if (!chosen && ++idle_rounds >= kGiveUpAfterRounds) {
+  for (int idle_rounds = 0; !move && result.stop_reason == StopReason::kNone;) {
+    if (budget.spent()) {
+      result.stop_reason = StopReason::kBudget;
+    } else if (!(move = tryRound(record, idle_rounds, tried_any)) &&
+               result.stop_reason == StopReason::kNone && ++idle_rounds >= kGiveUpAfterRounds) {
       // Nothing worth a move (every utility at or below the threshold), or
       // nothing the robot could reach.
-      result_.stop_reason = tried_any ? "unreachable" : "converged";
-      break;
+      result.stop_reason = tried_any ? StopReason::kUnreachable : StopReason::kConverged;
     }
   }
-  result_.candidates += record.candidates;
-  result_.attempts += record.attempts;
-  if (!chosen) {
-    record.budget_used_s = budget_.used();
-    if (record.rounds > 0) finish(record);
-    return false;
+  result.candidates += record.candidates;
+  result.attempts += record.attempts;
+  if (!move) {
+    if (record.rounds > 0) finishStep(record);
+    return std::nullopt;
   }
+  record.ig = move->candidate.ig;
+  record.utility = move->candidate.utility;
   // Stop before a move that the budget cannot pay for in full.
-  const double move_cost = plan.duration() + cfg_.capture_latency_s + last_map_update_s_;
-  if (budget_.used() + move_cost > budget_.total()) {
-    result_.stop_reason = "budget";
-    record.pose = chosen->pose;  // chosen, not visited
-    record.ig = chosen->ig;
-    record.utility = chosen->utility;
-    finish(record);
-    return false;
+  const double move_cost =
+      move->trajectory.duration() + config.capture_latency_s + last_map_update_s;
+  if (budget.used() + move_cost > budget.total()) {
+    result.stop_reason = StopReason::kBudget;
+    record.pose = move->candidate.pose;  // chosen, not visited
+    finishStep(record);
+    return std::nullopt;
   }
-  record.trajectory_s = budget_.charge(Phase::Trajectory, plan.duration());
-  robot_->q = plan.goal;
-  record.capture_s = budget_.charge(Phase::Capture, cfg_.capture_latency_s);
-  record.ig = chosen->ig;
-  record.utility = chosen->utility;
-  integrate(camera_->capture(robot_->cameraPose()), record);
-  finish(record);
-  return true;
+  pending = move;
+  pending_record = record;
+  return move;
 }
 
-YAML::Node jointLimitsToYaml(const JointLimits& limits, const RobotModel& model) {
-  YAML::Node node;
-  node["file"] = limits.source.string();
-  node["velocity_scaling"] = limits.velocity_scaling;
-  node["acceleration_scaling"] = limits.acceleration_scaling;
-  for (int i = 0; i < kRobotDof; ++i) {
-    const RobotJoint& joint = model.joints()[static_cast<std::size_t>(i)];
-    node["timed_at"][joint.name]["max_velocity"] = joint.max_velocity;
-    node["timed_at"][joint.name]["max_acceleration"] = joint.max_acceleration;
+Session::Session(const SessionConfig& config, RobotModel robot)
+    : state_(std::make_unique<SessionState>(config, std::move(robot))) {}
+Session::Session(std::unique_ptr<SessionState> state) : state_(std::move(state)) {}
+Session::~Session() = default;
+
+void Session::begin(CameraFrame frame, const JointVector& joints) {
+  SessionState& s = *state_;
+  if (s.map) throw Error("session: begin() called twice");
+  // Found before anything is written, so a frame without a target changes nothing.
+  s.perception.complete(frame);
+  const AttentionRegion attention = extractAttentionRegion(frame.left, frame.disparity, frame.mask,
+                                                           frame.pose, s.config.camera);
+  s.capture.writeAttention(attention);
+  writeTextAtomic(s.capture.file("planner.yaml"), plannerConfigToYaml(s.config.planner));
+  s.startMap(attention);
+  s.result.initial_unknown_m3 = s.map->unknownVolumeInAttention();
+  s.startPlanner(frame.pose);
+  s.joints = joints;
+  StepRecord record;
+  record.capture_s = s.budget.charge(Phase::Capture, s.config.capture_latency_s);
+  s.integrate(std::move(frame), record);
+  s.finishStep(record);
+}
+
+std::optional<Move> Session::plan() {
+  if (!state_->map) throw Error("session: plan() before begin()");
+  if (state_->pending) throw Error("session: the planned move has not been integrated");
+  return state_->plan();
+}
+
+void Session::integrate(const Move& move, double trajectory_s, CameraFrame frame,
+                        const JointVector& joints) {
+  SessionState& s = *state_;
+  if (!s.pending) throw Error("session: integrate() without a planned move");
+  StepRecord record = s.pending_record;
+  s.pending.reset();
+  record.trajectory_s = s.budget.charge(Phase::Trajectory, trajectory_s);
+  record.capture_s = s.budget.charge(Phase::Capture, s.config.capture_latency_s);
+  record.ig = move.candidate.ig;
+  record.utility = move.candidate.utility;
+  s.joints = joints;
+  s.integrate(std::move(frame), record);
+  s.finishStep(record);
+}
+
+RunResult Session::finish() {
+  SessionState& s = *state_;
+  RunResult& r = s.result;
+  if (r.stop_reason == StopReason::kNone) r.stop_reason = StopReason::kBudget;
+  r.budget_used_s = s.budget.used();
+  if (s.map) {
+    r.final_unknown_m3 = s.map->unknownVolumeInAttention();
+    writeMapFiles(*s.map, s.config.output);
   }
-  return node;
+  writeRunCsv(s.capture.file("run.csv"), r.steps);
+  r.wall_s = s.wall.seconds() + s.earlier_wall_s;
+  writeSessionYaml(s);
+  return r;
 }
 
-void writeSessionYaml(const SessionConfig& cfg, const RunResult& r, const Robot& robot) {
-  YAML::Node node;
-  node["planner"] = cfg.planner.name;
-  node["seed"] = cfg.seed;
-  node["budget_s"] = cfg.budget_s;
-  node["compute_time"] = computeTimeName(cfg.compute_time);
-  node["capture_latency_s"] = cfg.capture_latency_s;
-  node["cloud_stride"] = cfg.cloud_stride;
-  node["disparity_margin"] = cfg.disparity_margin;
-  node["image_width"] = cfg.camera.width();
-  node["image_height"] = cfg.camera.height();
-  node["robot_base"] = poseToYaml(robot.model.basePose());
-  node["joint_limits"] = jointLimitsToYaml(robot.limits, robot.model);
-  node["views"] = r.views;
-  node["candidates"] = r.candidates;
-  node["attempts"] = r.attempts;
-  node["budget_used_s"] = r.budget_used_s;
-  node["wall_s"] = r.wall_s;
-  node["stop_reason"] = r.stop_reason;
-  node["initial_unknown_m3"] = r.initial_unknown_m3;
-  node["final_unknown_m3"] = r.final_unknown_m3;
-  writeYamlFile(cfg.output / "session.yaml", node);
-}
+const RobotModel& Session::robot() const { return state_->model; }
+const Budget& Session::budget() const { return state_->budget; }
+const RunResult& Session::result() const { return state_->result; }
+StopReason Session::stopReason() const { return state_->result.stop_reason; }
+const std::optional<Move>& Session::pendingMove() const { return state_->pending; }
+int Session::frames() const { return state_->frame_count; }
 
-RunResult Session::run() {
-  const Stopwatch wall;
-  writeGroundTruth(capture_.file("ground_truth.yaml"), sim::groundTruth(scene_));
-  writeTextAtomic(capture_.file("planner.yaml"), plannerConfigToYaml(cfg_.planner));
-  initialView();
-  while (step()) {
+RunResult runLoop(Session& session, Camera& camera, Robot& robot) {
+  while (const std::optional<Move> move = session.plan()) {
+    const double seconds = robot.execute(move->trajectory);
+    const JointVector joints = robot.joints();
+    session.integrate(*move, seconds, camera.capture(session.robot().cameraPose(joints)), joints);
   }
-  if (result_.stop_reason.empty()) result_.stop_reason = "budget";
-  result_.budget_s = budget_.total();
-  result_.budget_used_s = budget_.used();
-  result_.final_unknown_m3 = map_->unknownVolumeInAttention();
-  result_.output = cfg_.output;
-  writeMapFiles(*map_, cfg_.output);
-  writeRunCsv(capture_.file("run.csv"), result_.steps);
-  result_.wall_s = wall.seconds();
-  writeSessionYaml(cfg_, result_, *robot_);
-  return result_;
+  return session.finish();
 }
 
-}  // namespace
+RobotModel loadSessionRobot(const SessionConfig& config) {
+  const std::filesystem::path urdf =
+      config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : config.urdf;
+  RobotModel model = RobotModel::load(urdf);
+  JointLimits::load(config.joint_limits.empty() ? jointLimitsBeside(urdf) : config.joint_limits)
+      .applyTo(model);
+  return model;
+}
 
 int disparitiesForDepth(const StereoCamera& camera, double min_depth) {
   const double fb = camera.fx() * camera.baseline();
@@ -413,13 +358,6 @@ WorkspaceTree buildSessionWorkspace(const RobotModel& model, std::uint64_t sampl
   options.seed = seed;
   options.threads = 0;
   return WorkspaceTree::build(model, options);
-}
-
-RunResult runSession(const sim::Scene& scene, const SessionConfig& config) {
-  if (scene.clusters.empty()) throw Error("session: the scene has no clusters");
-  prepareOutput(config.output);
-  Session session(scene, config);
-  return session.run();
 }
 
 }  // namespace fvp

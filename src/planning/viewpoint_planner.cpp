@@ -73,7 +73,8 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
                                         unsigned threads, bool fallback) {
   ProposalRound round;
   const CpuStopwatch sampling;
-  if (config_.sampler == SamplerKind::EvenSphere && !even_ordered_) orderEvenSphere(current);
+  if (config_.sampler == SamplerKind::EvenSphere && !tour_start_)
+    orderEvenSphere(current.translation());
   round.candidates = sample(map, round, fallback);
   round.sampled = round.candidates.size();
   if (workspace) keepInWorkspace(round.candidates, *workspace);
@@ -84,16 +85,26 @@ ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& 
   return round;
 }
 
-void ViewpointPlanner::orderEvenSphere(const Pose& current) {
+void ViewpointPlanner::orderEvenSphere(const Eigen::Vector3d& start) {
   std::vector<Eigen::Vector3d> eyes;
   for (const Candidate& c : even_sphere_) eyes.push_back(c.position());
   std::vector<Candidate> ordered;
-  for (const std::size_t i : shortTour(current.translation(), eyes)) {
+  for (const std::size_t i : shortTour(start, eyes)) {
     ordered.push_back(even_sphere_[i]);
     ordered.back().index = static_cast<int>(ordered.size()) - 1;
   }
   even_sphere_ = std::move(ordered);
-  even_ordered_ = true;
+  tour_start_ = start;
+}
+
+void ViewpointPlanner::restore(const State& state) {
+  rng_ = Rng::fromState(state.rng);
+  next_even_ = state.next_even;
+  if (config_.sampler == SamplerKind::EvenSphere) {
+    even_sphere_ = evenSphereViewpoints(attention_, config_.sampling, robot_side_);
+    tour_start_.reset();
+    if (state.tour_start) orderEvenSphere(*state.tour_start);
+  }
 }
 
 void ViewpointPlanner::roundFinished(const std::optional<Candidate>& executed) {

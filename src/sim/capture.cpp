@@ -58,9 +58,15 @@ cv::Scalar bgr(const PaletteColor& c) { return cv::Scalar(c.rgb[2], c.rgb[1], c.
 void writeSimCapture(const Scene& scene, const StereoCamera& camera, const std::vector<Pose>& poses,
                      const fs::path& root, const CaptureOptions& options,
                      const std::function<void(int, int)>& progress) {
-  if (fs::is_directory(root) && !CaptureFolder::open(root).frames().empty()) {
+  const auto clashes = [&] {  // frames from first_frame on exist already
+    const std::vector<FrameId> existing = CaptureFolder::open(root).frames();
+    return !existing.empty() && existing.back() >= options.first_frame;
+  };
+  if (fs::is_directory(root) && clashes()) {
     if (!options.overwrite)
-      throw Error(root, "already holds frames (write to a new folder, or overwrite)");
+      throw Error(root, "already holds frame " + frameName(options.first_frame) +
+                            " or later (write to a new folder, a later --first-frame, or "
+                            "overwrite)");
     // Stale frames of a longer earlier capture must not survive.
     for (const char* part : {"images", "poses", "disparities", "masks", "truth", "preview"})
       fs::remove_all(root / part);

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fvp/experiment/budget_prefix.hpp>
 #include <fvp/io/capture_folder.hpp>
-#include <fvp/planning/session.hpp>
 #include <fvp/sim/scene.hpp>
+#include <fvp/sim/sim_session.hpp>
 #include <memory>
 
 namespace fvp::experiment {

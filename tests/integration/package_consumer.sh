@@ -14,3 +14,18 @@ cmake -S "$source/tests/integration/consumer" -B "$work/build" \
 cmake --build "$work/build" -j2 > "$work/build.log"
 mkdir "$work/run"
 "$work/build/consumer" "$work/run"
+# The README's sizing example on the hand-made capture.
+cp -r "$source/tests/data/capture_handmade" "$work/capture"
+"$work/build/size_folder" "$work/capture" | grep -q "^fruitlet .* mm from .* views$"
+FVP_DATA_DIR="$work/prefix/share/fvp" "$work/build/plan_step"
+# Planning without the simulator: neither the robot-facing tools nor a
+# program linking fvp::planning load Embree, and the exported target does
+# not depend on fvp::sim.
+for binary in "$work/prefix/bin/fvp-plan" "$work/prefix/bin/fvp-step" "$work/build/plan_step"; do
+  if ldd "$binary" | grep -qi embree; then echo "$binary loads Embree" >&2; exit 1; fi
+done
+if grep -A3 "fvp::planning PROPERTIES" "$work/prefix/lib/cmake/fvp/"*.cmake | grep -q "fvp::sim"; then
+  echo "the exported fvp::planning depends on fvp::sim" >&2
+  exit 1
+fi
+echo "package_consumer: ok (fvp-plan, fvp-step and fvp::planning load no Embree)"

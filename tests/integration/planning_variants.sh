@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fvp-run for all eight Table I variants on every topology x foliage scene
-# (72 runs), at a 6 s budget, half image scale and --compute-time fixed so
-# that CI stays short; then fvp-plan on the map one of them wrote.
+# (72 runs), at a 12 s budget with a 1 s capture latency, half image scale and
+# --compute-time fixed so that CI stays short; then fvp-plan on the map one of them wrote.
 source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
 # Usage errors exit 2, bad input exits 1.
@@ -24,7 +24,7 @@ for topology in "${topologies[@]}"; do
     i=$((i + 1))
     for variant in "${variants[@]}"; do
       out=$WORK/run-$variant-$topology-$foliage
-      "$TOOLS/fvp-run" --scene "$scene" --planner "$variant" --budget 6 -o "$out" --scale 0.5 \
+      "$TOOLS/fvp-run" --scene "$scene" --planner "$variant" --budget 12 --capture-latency 1 -o "$out" --scale 0.5 \
         --compute-time fixed --workspace "$WORK/workspace.bt" --workspace-samples 100000 \
         --seed 3 --quiet 2> "$out.log" || { cat "$out.log" >&2; fail "$variant on $topology/$foliage"; }
       for f in run.csv attention.yaml ground_truth.yaml coarse.bt fine.ot session.yaml \

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fvp/perception/apriltag.hpp>
 #include <fvp/sim/renderer.hpp>
 #include <optional>
 
@@ -19,6 +20,7 @@ using Eigen::Vector3d;
 struct Detection {
   int id;
   Pose tag_to_camera;  // apriltag's frame: x right, y down, z into the tag
+  double margin;       // libapriltag's decision margin
 };
 
 std::optional<Detection> detect(const cv::Mat& bgr, const StereoCamera& camera, double size) {
@@ -51,7 +53,7 @@ std::optional<Detection> detect(const cv::Mat& bgr, const StereoCamera& camera, 
     // calloc'd block (flexible array member), so free() releases it.
     std::free(pose.R);
     std::free(pose.t);
-    result = Detection{det->id, p};
+    result = Detection{det->id, p, det->decision_margin};
   }
   apriltag_detections_destroy(detections);
   apriltag_detector_destroy(detector);
@@ -118,6 +120,41 @@ TEST(SimTag, GeneratedSceneTagIsDetectedFromTheFrontalView) {
   EXPECT_EQ(found->id, scene.tag.id);
   const Pose truth = pose.inverse() * scene.tag.pose;
   EXPECT_LT((found->tag_to_camera.translation() - truth.translation()).norm(), 0.003);
+}
+
+// fvp's detector (decimate 2, retrying at full resolution) finds every tag
+// that libapriltag finds at full resolution, from 0.3 to 1 m and up to 60
+// degrees off the tag's axis, on the field camera's full frame.
+TEST(SimTag, FvpFindsEveryTagThatFullResolutionFinds) {
+  Pose tag = Pose::Identity();
+  tag.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // x right, y up, facing -y
+  tag.translation() = Vector3d(0.0, 0.0, 1.3);
+  Scene scene = test::bareScene({}, tag);
+  scene.tag.id = 5;
+  const StereoCamera camera = StereoCamera::fieldDefault();
+  RenderOptions options;
+  options.truth = false;
+  int found_full = 0, found_ours = 0;
+  for (const double distance : {0.3, 0.5, 0.7, 1.0})
+    for (const double degrees : {0.0, 20.0, 40.0, 60.0}) {
+      const double a = degrees * M_PI / 180;
+      const Vector3d eye = tag.translation() + distance * Vector3d(std::sin(a), -std::cos(a), 0.05);
+      const Pose pose = lookAt(eye, tag.translation());
+      Rng rng(static_cast<std::uint64_t>(distance * 100 + degrees));
+      const StereoFrame frame = renderStereo(scene, camera, pose, options, rng);
+      const auto full = detect(frame.left, camera, scene.tag.size_m);
+      const std::vector<TagDetection> ours = detectTags(frame.left, camera, pose);
+      // Detections that fvp drops as too weak do not count.
+      const bool strong = full && full->margin >= TagOptions{}.min_decision_margin;
+      found_full += strong;
+      found_ours += !ours.empty();
+      if (strong) {
+        ASSERT_FALSE(ours.empty()) << distance << " m, " << degrees << " deg";
+        EXPECT_EQ(ours.front().id, scene.tag.id);
+      }
+    }
+  std::printf("tags found: %d at full resolution, %d by fvp, of 16 views\n", found_full, found_ours);
+  EXPECT_GE(found_full, 12);  // the sweep is not vacuous
 }
 
 }  // namespace

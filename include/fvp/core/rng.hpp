@@ -5,6 +5,7 @@
 // distributions differ between implementations).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 
 namespace fvp {
@@ -28,6 +29,17 @@ class Rng {
   /// An independent generator derived from this one's seed and `stream`,
   /// e.g. one per trial or per thread, without disturbing this sequence.
   Rng fork(std::uint64_t stream) const;
+
+  /// The whole state (seed, then the four xoshiro words), to save a
+  /// generator and go on with it later: fromState(state()) draws what this
+  /// one would.
+  using State = std::array<std::uint64_t, 5>;
+  State state() const { return {seed_, s_[0], s_[1], s_[2], s_[3]}; }
+  static Rng fromState(const State& state) {
+    Rng rng(state[0]);
+    for (int i = 0; i < 4; ++i) rng.s_[i] = state[static_cast<std::size_t>(i) + 1];
+    return rng;
+  }
 
  private:
   std::uint64_t seed_;

@@ -21,6 +21,7 @@
 #include <fvp/map/labeled_cloud.hpp>
 #include <fvp/map/roi_octree.hpp>
 #include <fvp/map/voxel_state.hpp>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -44,6 +45,10 @@ struct MapConfig {
   /// Scan integration range: a point farther than this from the origin only
   /// clears free space up to max_range (OctoMap's maxrange). <= 0: unlimited.
   double max_range = 0.6;
+  /// max_range as a distance: infinite when unlimited.
+  double rangeLimit() const {
+    return max_range > 0 ? max_range : std::numeric_limits<double>::infinity();
+  }
   // OctoMap sensor model (its defaults).
   double prob_hit = 0.7;
   double prob_miss = 0.4;

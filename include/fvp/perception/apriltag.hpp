@@ -21,6 +21,11 @@ struct TagOptions {
   std::string family = "tag36h11";  // tag36h11, tag25h9, tag16h5, tagStandard41h12
   double size_m = 0.02795;          // black-border edge length
   double decimate = 2.0;            // libapriltag quad_decimate
+  /// When nothing is found at decimate > 1, detect again at full resolution:
+  /// a small or oblique tag can vanish in the decimated quad search (seen on
+  /// a rendered spindle view with high foliage that decimate 1 finds at
+  /// margin 49), while decimate 2 is about 3x faster when it finds the tag.
+  bool retry_full_resolution = true;
   double sigma = 0.0;               // libapriltag quad_sigma (blur)
   int threads = 1;
   double min_decision_margin = 20.0;  // weaker detections are dropped

@@ -44,6 +44,14 @@ class Budget {
   /// time (or, for Trajectory and Capture, lasts that long) and returns the
   /// seconds charged.
   double charge(Phase phase, double measured_seconds);
+  /// Every phase's charge so far, and their total as accumulated.
+  const std::array<double, kPhaseCount>& perPhase() const { return per_phase_; }
+  /// Restores a budget saved by another process (fvp-step): the total as
+  /// it was accumulated, and each phase's share.
+  void restore(double used, const std::array<double, kPhaseCount>& per_phase) {
+    used_ = used;
+    per_phase_ = per_phase;
+  }
   /// What charging `phase` with `measured_seconds` would cost, without charging.
   double cost(Phase phase, double measured_seconds) const;
 

@@ -56,6 +56,17 @@ class ViewpointPlanner {
   /// RS and EDS (every candidate is tried, in sampling order).
   double threshold() const;
 
+  /// What the planner has drawn and visited so far, to go on with it in
+  /// another process (fvp-step): a planner restored to a state proposes what
+  /// the saved one would have.
+  struct State {
+    Rng::State rng{};
+    std::size_t next_even = 0;
+    std::optional<Eigen::Vector3d> tour_start;  // EDS: where its tour was planned from
+  };
+  State state() const { return {rng_.state(), next_even_, tour_start_}; }
+  void restore(const State& state);
+
   const PlannerConfig& config() const { return config_; }
   const Eigen::Vector3d& robotSide() const { return robot_side_; }
 
@@ -66,7 +77,7 @@ class ViewpointPlanner {
 
   /// EDS visits its sphere in the shortest open tour from the first pose it
   /// plans from (fvp/planning/tour.hpp), not in spiral order.
-  void orderEvenSphere(const Pose& current);
+  void orderEvenSphere(const Eigen::Vector3d& start);
 
   PlannerConfig config_;
   AttentionRegion attention_;
@@ -74,7 +85,7 @@ class ViewpointPlanner {
   Rng rng_;
   std::vector<Candidate> even_sphere_;  // EDS sequence
   std::size_t next_even_ = 0;           // EDS: next index to visit
-  bool even_ordered_ = false;           // EDS: sequence put in tour order
+  std::optional<Eigen::Vector3d> tour_start_;  // EDS: set once the sequence is in tour order
 };
 
 }  // namespace fvp

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <functional>
 #include <fvp/core/pose.hpp>
+#include <fvp/core/rng.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/sim/renderer.hpp>
 #include <fvp/sim/scene.hpp>
@@ -31,12 +32,22 @@ struct CaptureOptions {
   RenderOptions render;  // render.truth is set from `truth`
   bool truth = false;
   bool preview = false;
-  std::uint64_t seed = 0;  // wind and noise
+  /// Wind and noise: frame k draws from Rng(seed).fork(k), so a frame looks
+  /// the same whatever is rendered before it.
+  std::uint64_t seed = 0;
   int first_frame = 0;
-  // A folder that already holds frames is an error, unless `overwrite`: then
-  // its images, poses, disparities, masks, truth and preview are removed first.
+  // Frames before first_frame in the folder stay (a capture grows frame by
+  // frame). A folder that already holds first_frame or later is an error,
+  // unless `overwrite`: then its images, poses, disparities, masks, truth and
+  // preview are removed first.
   bool overwrite = false;
 };
+
+/// The wind and noise seed of fvp-run --seed `session_seed`'s frames: with
+/// it, fvp-sim-capture renders frame k exactly as that session's frame k.
+inline std::uint64_t sessionCaptureSeed(std::uint64_t session_seed) {
+  return Rng(session_seed).fork(1).next();
+}
 
 /// Renders every pose; calls `progress(i, n)` after each frame when given.
 void writeSimCapture(const Scene& scene, const StereoCamera& camera, const std::vector<Pose>& poses,

@@ -7,3 +7,10 @@ target_link_libraries(consumer PRIVATE fvp::io)
 
 # Only what sizing needs: no Embree, OMPL or OctoMap targets are loaded.
 find_package(fvp REQUIRED COMPONENTS sizing)
+add_executable(size_folder size_folder.cpp)
+target_link_libraries(size_folder PRIVATE fvp::sizing)
+
+# A robot program: planning without the simulator.
+find_package(fvp REQUIRED COMPONENTS planning)
+add_executable(plan_step plan_step.cpp)
+target_link_libraries(plan_step PRIVATE fvp::planning)

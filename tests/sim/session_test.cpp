@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
-#include <fvp/planning/session.hpp>
+#include <fvp/sim/sim_session.hpp>
 #include <map>
 #include <memory>
 
@@ -60,6 +60,7 @@ class SessionTest : public ::testing::Test {
     c.budget_s = budget;
     c.cloud_stride = 3;  // at half scale: the density of the full-scale default
     c.compute_time = fvp::ComputeTime::Fixed;
+    c.capture_latency_s = kLatency;  // CI: more views in a short budget
     c.seed = 5;
     c.camera = halfScaleCamera();
     c.workspace = workspace();
@@ -68,6 +69,7 @@ class SessionTest : public ::testing::Test {
   }
 
   static constexpr double kBudget = 30.0;
+  static constexpr double kLatency = 1.0;
 };
 
 void checkUnknownVolume(const fvp::RunResult& r) {
@@ -85,7 +87,7 @@ void checkUnknownVolume(const fvp::RunResult& r) {
   EXPECT_LE(r.final_unknown_m3, 0.5 * r.initial_unknown_m3);
 }
 
-void checkBudget(const fvp::RunResult& r, double budget) {
+void checkBudget(const fvp::RunResult& r, double budget, double latency) {
   double used = 0, largest_step = 0;
   for (const fvp::StepRecord& s : r.steps) {
     used += s.chargedSeconds();
@@ -98,12 +100,12 @@ void checkBudget(const fvp::RunResult& r, double budget) {
   }
   EXPECT_NEAR(r.budget_used_s, used, 1e-9);
   EXPECT_LE(r.budget_used_s, budget + largest_step);
-  EXPECT_EQ(r.stop_reason, "budget");
+  EXPECT_EQ(r.stop_reason, fvp::StopReason::kBudget);
   // A step that captured paid for its trajectory and the capture latency.
   for (const fvp::StepRecord& s : r.steps)
     if (s.frame > 0) {
       EXPECT_GT(s.trajectory_s, 0.0);
-      EXPECT_DOUBLE_EQ(s.capture_s, 1.0);
+      EXPECT_DOUBLE_EQ(s.capture_s, latency);
       EXPECT_GE(s.candidates, 1u);
       EXPECT_GE(s.attempts, 1);
     }
@@ -161,7 +163,7 @@ TEST_F(SessionTest, DefaultSceneHalvesTheUnknownVolumeWithinTheBudget) {
   }
   {
     SCOPED_TRACE("budget");
-    checkBudget(r, kBudget);
+    checkBudget(r, kBudget, kLatency);
   }
   {
     SCOPED_TRACE("capture folder");

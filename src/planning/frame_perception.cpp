@@ -1,19 +1,19 @@
-#include "sim_camera.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <fvp/core/error.hpp>
 #include <fvp/perception/segmentation.hpp>
 #include <fvp/planning/budget.hpp>
+#include <fvp/planning/frame_perception.hpp>
 
 namespace fvp {
 namespace {
 
 /// Pixel box (clamped to the image) holding the projection of a sphere seen
-/// from `pose`; empty when the sphere is not in front of the camera.
+/// from `pose`; the whole image when the camera is inside or too close.
 cv::Rect sphereBox(const StereoCamera& camera, const Pose& pose, const Eigen::Vector3d& center,
                    double radius) {
   const Eigen::Vector3d c = pose.inverse() * center;
-  if (c.z() <= radius) return {0, 0, camera.width(), camera.height()};  // too close: all
+  if (c.z() <= radius) return {0, 0, camera.width(), camera.height()};
   const Eigen::Vector2d p = camera.project(c);
   // The silhouette of a sphere lies within radius / sqrt(z^2 - r^2) of its
   // centre's direction; scale by the focal length (a slight over-estimate
@@ -41,7 +41,7 @@ cv::Mat croppedDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Re
 
 }  // namespace
 
-void SimCamera::focusOn(const AttentionRegion& region, double margin, int min_disparity) {
+void FramePerception::focusOn(const AttentionRegion& region, double margin, int min_disparity) {
   focus_ = region;
   focus_->radius += margin;
   // Keep the upper end of the search where it was.
@@ -51,29 +51,18 @@ void SimCamera::focusOn(const AttentionRegion& region, double margin, int min_di
   sgbm_.num_disparities = 16 * ((max_disparity - lo + 15) / 16);
 }
 
-SimCamera::SimCamera(const sim::Scene& scene, const StereoCamera& camera,
-                     const sim::RenderOptions& render, const SgbmOptions& sgbm, Rng rng)
-    : renderer_(scene), camera_(camera), render_(render), sgbm_(sgbm), rng_(rng) {
-  render_.truth = false;  // the planner sees what a real camera would
-}
-
-SimFrame SimCamera::capture(const Pose& left_to_world) {
-  const Stopwatch render;
-  sim::StereoFrame stereo = renderer_.render(camera_, left_to_world, render_, rng_);
-  SimFrame frame;
-  frame.render_wall_s = render.seconds();
-  const Stopwatch perception;
-  frame.left = stereo.left;
-  frame.right = stereo.right;
-  frame.pose = left_to_world;
-  const cv::Rect all(0, 0, frame.left.cols, frame.left.rows);
-  const cv::Rect box =
-      focus_ ? sphereBox(camera_, left_to_world, focus_->center, focus_->radius) : all;
-  frame.disparity = box == all ? computeDisparity(frame.left, frame.right, sgbm_)
-                               : croppedDisparity(frame.left, frame.right, box, sgbm_);
-  frame.mask = segmentFruitlets(frame.left, frame.disparity, camera_);
-  frame.perception_wall_s = perception.seconds();
-  return frame;
+double FramePerception::complete(CameraFrame& frame) const {
+  const Stopwatch wall;
+  if (frame.disparity.empty()) {
+    if (frame.right.empty()) throw Error("frame has neither a disparity nor a right image");
+    const cv::Rect all(0, 0, frame.left.cols, frame.left.rows);
+    const cv::Rect box =
+        focus_ ? sphereBox(camera_, frame.pose, focus_->center, focus_->radius) : all;
+    frame.disparity = box == all ? computeDisparity(frame.left, frame.right, sgbm_)
+                                 : croppedDisparity(frame.left, frame.right, box, sgbm_);
+  }
+  if (frame.mask.empty()) frame.mask = segmentFruitlets(frame.left, frame.disparity, camera_);
+  return wall.seconds();
 }
 
 }  // namespace fvp
