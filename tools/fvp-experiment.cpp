@@ -31,6 +31,13 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
   options.seed = static_cast<std::uint64_t>(args.integer("seed"));
   options.compute_time = args.get("compute-time");
   options.keep_frames = args.has("keep-frames");
+  if (args.has("shard")) {
+    const auto shard = parseShard(args.get("shard"));
+    if (!shard)
+      throw fvp::cli::UsageError("--shard must be I/N with 0 <= I < N, not '" + args.get("shard") +
+                                 "'");
+    options.shard = *shard;
+  }
   if (options.trials < 1 || options.jobs < 1 || !(options.budget_s > 0))
     throw fvp::cli::UsageError("--trials, --jobs and --budget must be positive");
   return options;
@@ -98,6 +105,7 @@ int main(int argc, char** argv) {
         .option("compute-time", "measured", "measured | fixed planner compute charging")
         .flag("keep-frames", "keep each trial's images, disparities and masks (~0.5 GB a trial)")
         .flag("tabulate", "only re-tabulate the finished trials")
+        .option("shard", "", "I/N: run only the trials whose place in the plan is I mod N")
         // One trial in this process (used by the harness for its child processes).
         .option("run-trial", "", "internal: run one trial into this folder")
         .option("method", "", "internal, with --run-trial")

@@ -4,6 +4,8 @@
 #include <fvp/core/progress.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/experiment/experiment.hpp>
+#include <fvp/experiment/staged_folder.hpp>
+#include <fvp/experiment/trial_lock.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/io/ground_truth_io.hpp>
@@ -82,11 +84,15 @@ ExperimentReport runExperiment(const ExperimentOptions& options, const fs::path&
                                const TrialRunner& runner) {
   const std::vector<Trial> trials = planTrials(options);
   std::vector<const Trial*> todo;
-  for (const Trial& trial : trials)
-    if (!finished(trial.folder(results))) todo.push_back(&trial);
+  std::size_t mine = 0;  // this shard's trials
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (!options.shard.holds(i)) continue;
+    ++mine;
+    if (!finished(trials[i].folder(results))) todo.push_back(&trials[i]);
+  }
 
-  ProgressBar progress("trials", trials.size(), std::cerr);
-  progress.skip(trials.size() - todo.size());
+  ProgressBar progress("trials", mine, std::cerr);
+  progress.skip(mine - todo.size());
   std::vector<std::string> failures;
   std::mutex failures_mutex;
   std::atomic<std::size_t> next{0};
@@ -96,11 +102,14 @@ ExperimentReport runExperiment(const ExperimentOptions& options, const fs::path&
       const fs::path folder = trial.folder(results);
       std::string note = trial.method + " " + trial.sceneName();
       try {
-        fs::remove_all(folder);  // an interrupted trial starts again from nothing
-        fs::create_directories(folder);
-        runner(trial, folder, options);
-        if (!finished(folder)) throw Error(folder, "trial wrote no metrics.json");
-        if (!options.keep_frames) dropFrames(folder);
+        const auto lock = TrialLock::tryTake(folder);
+        if (!lock) note += " (running elsewhere)";
+        if (lock && !finished(folder))  // another process may have finished it since
+          buildStaged(folder, [&](const fs::path& partial) {
+            runner(trial, partial, options);
+            if (!finished(partial)) throw Error(partial, "trial wrote no metrics.json");
+            if (!options.keep_frames) dropFrames(partial);
+          });
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(failures_mutex);
         failures.push_back(note + ": " + e.what());

@@ -5,7 +5,8 @@
 function(fvp_add_script_test name)
   add_test(NAME integration.${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(integration.${name} PROPERTIES LABELS integration)
+  # Exit 77: the script cannot run on this machine (it prints why); ctest skips it.
+  set_tests_properties(integration.${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77)
 endfunction()
 
 file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sh)

@@ -5,6 +5,8 @@
 // Resumable: a trial is done when its folder holds metrics.json (written
 // atomically, last). A trial folder without it is an interrupted trial: it is
 // wiped and run again. Killing the harness loses at most the trials running.
+// Shards (options.shard) of one plan can run at once, on several nodes, over
+// one results folder: a trial runs under its TrialLock into a staged folder.
 
 #include <filesystem>
 #include <functional>

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fvp/experiment/shard.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct ExperimentOptions {
   /// per FVP trial; the paper preset would need well over 100 GB). Without
   /// it a finished trial keeps its tables, poses, maps and logs.
   bool keep_frames = false;
+  Shard shard;  // the part of the plan this process runs (default: all of it)
 };
 
 /// "paper": 3 topologies x 16 trials, 120 s (Table I). "quick": 3 topologies x
