@@ -75,21 +75,24 @@ TEST(Shard, ShardsRunEveryTrialOnceAndTabulateAsOneRun) {
   runExperiment(options, whole, oneFruitletRun);
 
   std::mutex mutex;
-  std::map<std::string, int> runs;  // trial folder -> times run
-  const TrialRunner counting = [&](const Trial& t, const fs::path& f, const ExperimentOptions& o) {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      ++runs[t.folder(sharded).string()];
-    }
-    oneFruitletRun(t, f, o);
-  };
-  for (std::size_t i = 0; i < 5; ++i) {  // 5 does not divide 12: uneven shards
+  std::map<fs::path, std::vector<std::size_t>> ran_by;  // trial folder -> shards that ran it
+  for (std::size_t i = 0; i < 5; ++i) {                 // 5 does not divide 12: uneven shards
     options.shard = {i, 5};
-    const ExperimentReport report = runExperiment(options, sharded, counting);
+    const ExperimentReport report =
+        runExperiment(options, sharded, [&](const Trial& t, const fs::path& f, const auto& o) {
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            ran_by[t.folder(sharded)].push_back(i);
+          }
+          oneFruitletRun(t, f, o);
+        });
     EXPECT_TRUE(report.failures.empty());
   }
-  EXPECT_EQ(runs.size(), planned);
-  for (const auto& [folder, times] : runs) EXPECT_EQ(times, 1) << folder;
+  // Each trial ran once, by the shard of its place in the plan.
+  const std::vector<Trial> plan = planTrials(options);
+  ASSERT_EQ(ran_by.size(), planned);
+  for (std::size_t place = 0; place < plan.size(); ++place)
+    EXPECT_EQ(ran_by[plan[place].folder(sharded)], std::vector<std::size_t>{place % 5}) << place;
 
   const ExperimentReport all = tabulate(options, sharded);
   EXPECT_EQ(all.trials.size(), planned);
