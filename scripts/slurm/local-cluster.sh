@@ -69,7 +69,16 @@ PartitionName=local Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
 }
 
-# Waits until the node takes jobs; prints the daemons' logs when it does not.
+# A daemon did not start: show why, stop the others, exit 1.
+give_up() {
+  local dir=$1
+  echo "local-cluster: $2; logs in $dir:" >&2
+  tail -n 5 "$dir"/slurm*.out "$dir"/slurm*.log "$dir"/munge/munged.log >&2 2>/dev/null || true
+  stop "$dir" 2>/dev/null
+  exit 1
+}
+
+# Waits until the node takes jobs.
 wait_idle() {
   local dir=$1
   for _ in $(seq 60); do
@@ -78,9 +87,7 @@ wait_idle() {
     esac
     sleep 0.5
   done
-  echo "local-cluster: node $node did not come up; logs in $dir:" >&2
-  tail -n 5 "$dir"/slurm*.out "$dir"/slurm*.log "$dir"/munge/munged.log >&2 || true
-  exit 1
+  give_up "$dir" "node $node did not come up in 30 s"
 }
 
 start() {
@@ -96,13 +103,13 @@ start() {
   munged --socket="$dir/munge/munge.sock" --key-file="$dir/munge/munge.key" \
     --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
     --seed-file="$dir/munge/munged.seed" </dev/null >/dev/null 2>&1 ||
-    { tail -n 3 "$dir/munge/munged.log" >&2; exit 1; }
+    give_up "$dir" "munged did not start"
   write_conf "$dir"
   # The daemons fork into the background; their early errors go to *.out.
   slurmctld -f "$dir/slurm.conf" </dev/null >"$dir/slurmctld.out" 2>&1 ||
-    { cat "$dir/slurmctld.out" >&2; exit 1; }
+    give_up "$dir" "slurmctld did not start"
   slurmd -f "$dir/slurm.conf" -N "$node" </dev/null >"$dir/slurmd.out" 2>&1 ||
-    { cat "$dir/slurmd.out" >&2; exit 1; }
+    give_up "$dir" "slurmd did not start"
   wait_idle "$dir"
   echo "local-cluster: running in $dir; export SLURM_CONF=$dir/slurm.conf" >&2
 }
