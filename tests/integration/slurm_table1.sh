@@ -20,6 +20,14 @@ done
 set -e
 [ ! -e "$WORK/x" ] || fail "a usage error wrote $WORK/x"
 
+# As an array task (--array=4-6), the script runs the shard of its place in the
+# array; as another job, the options as given.
+job=$(SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=2 \
+  FVP_EXPERIMENT=echo "$SLURM/table1.sbatch" --preset quick -o R)
+[ "$job" = "--jobs 2 --preset quick -o R --shard 1/3" ] || fail "array task ran '$job'"
+job=$(env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK FVP_EXPERIMENT=echo "$SLURM/table1.sbatch" --preset quick --tabulate)
+[ "$job" = "--jobs 1 --preset quick --tabulate" ] || fail "table job ran '$job'"
+
 chmod 755 "$WORK"  # munged wants its socket's folders searchable by all
 cluster=$WORK/cluster
 trap '"$SLURM/local-cluster.sh" stop "$cluster" 2>/dev/null || true; rm -rf "$WORK"' EXIT
