@@ -25,7 +25,8 @@ set -e
 job=$(SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=2 \
   FVP_EXPERIMENT=echo "$SLURM/table1.sbatch" --preset quick -o R)
 [ "$job" = "--jobs 2 --preset quick -o R --shard 1/3" ] || fail "array task ran '$job'"
-job=$(env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK FVP_EXPERIMENT=echo "$SLURM/table1.sbatch" --preset quick --tabulate)
+job=$(env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK FVP_EXPERIMENT=echo \
+  "$SLURM/table1.sbatch" --preset quick --tabulate)
 [ "$job" = "--jobs 1 --preset quick --tabulate" ] || fail "table job ran '$job'"
 
 chmod 755 "$WORK"  # munged wants its socket's folders searchable by all
