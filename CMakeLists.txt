@@ -66,3 +66,6 @@ if(FVP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The `fvp` Python package (pybind11; option FVP_PYTHON, on when pybind11 is found).
+add_subdirectory(python)

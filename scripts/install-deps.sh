@@ -12,6 +12,8 @@ packages=(
   # OMPL's CMake config needs these Boost libraries too.
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libboost-graph-dev
   libceres-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # The Python bindings (python/) and their example's plots.
+  python3-dev pybind11-dev python3-numpy python3-matplotlib
 )
 
 missing=()
