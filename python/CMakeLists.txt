@@ -26,9 +26,14 @@ set(FVP_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/fvp)
 
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(fvp_python ${binding_sources})
+# NO_EXTRAS: no link-time optimisation (a slow, noisy link) and no stripping.
+pybind11_add_module(fvp_python NO_EXTRAS ${binding_sources})
 target_link_libraries(fvp_python PRIVATE fvp::fvp opencv_imgproc)
 fvp_set_warnings(fvp_python)
+# GCC 12 sees Eigen's moved-from temporary in pybind11's Eigen type caster
+# (pybind11/eigen/matrix.h, `value = Type(...)`) as maybe-uninitialized: a
+# false positive in system headers, instantiated here.
+target_compile_options(fvp_python PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 file(RELATIVE_PATH lib_from_package /${FVP_PYTHON_INSTALL_DIR}/fvp /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(fvp_python PROPERTIES
   OUTPUT_NAME _fvp

@@ -18,7 +18,8 @@ HANDMADE = os.path.join(SOURCE, "tests/data/capture_handmade")
 
 def yaml_numbers(path, key):
     """The numbers of `key: {...}` or `data: [...]` after `key` in a small YAML file."""
-    text = open(path).read()
+    with open(path) as f:
+        text = f.read()
     block = re.search(key + r":[^\[{]*[\[{]([^\]}]*)", text).group(1)
     return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", block)]
 
@@ -47,7 +48,8 @@ class HandmadeCapture(unittest.TestCase):
         camera = self.capture.camera
         self.assertEqual((camera.fx, camera.cx, camera.fy, camera.cy), (p[0], p[2], p[5], p[6]))
         self.assertAlmostEqual(camera.baseline, -p_right[3] / p_right[0], places=12)
-        text = open(left).read()
+        with open(left) as f:
+            text = f.read()
         self.assertEqual(camera.width, int(re.search(r"image_width: (\d+)", text).group(1)))
         self.assertEqual(camera.height, int(re.search(r"image_height: (\d+)", text).group(1)))
 
@@ -110,7 +112,8 @@ class Errors(unittest.TestCase):
         folder = os.path.join(self.work, "capture")
         shutil.copytree(HANDMADE, folder)
         bad = os.path.join(folder, "masks/000001.png")
-        open(bad, "wb").write(b"not a png")
+        with open(bad, "wb") as f:
+            f.write(b"not a png")
         capture = fvp.CaptureFolder(folder)
         with self.assertRaises(fvp.Error) as caught:
             capture.mask(1)

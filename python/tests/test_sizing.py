@@ -154,10 +154,11 @@ class Register(unittest.TestCase):
                 if (i, k) not in disc_capture.MISSED:
                     frames.append(i)
                     points.append(np.array(f[:3]) + shift)
-        result = fvp.register(frames, points, poses, fixed_frame=True, no_refine=True)
+        result = fvp.register(frames, points, poses, fixed_frame=True)
         self.assertEqual(result["fixed_frame"], 0)
+        # Within 0.05 mm: the arctan loss of the other discs' pairs (3 cm away) still pulls.
         for i, (_, shift) in enumerate(disc_capture.CAMERAS):
-            np.testing.assert_allclose(result["offsets"][i], -np.array(shift), atol=1e-6)
+            np.testing.assert_allclose(result["offsets"][i], -np.array(shift), atol=5e-5)
 
     def test_bad_input(self):
         with self.assertRaises(ValueError):
@@ -181,11 +182,14 @@ class Associate(unittest.TestCase):
         np.testing.assert_array_equal(fruitlets, [0, 1] * 4 + [-1])
 
     def test_clusters_seen_in_fewer_than_min_views_frames_are_dropped(self):
-        points = [[0, 0, 0], [0.001, 0, 0]]
-        np.testing.assert_array_equal(fvp.associate([0, 1], points), [-1, -1])
-        np.testing.assert_array_equal(fvp.associate([0, 1], points, min_views=2), [0, 0])
-        np.testing.assert_array_equal(fvp.associate([0, 1], points, tau=0.0005, min_views=1),
-                                      [0, 1])
+        # tests/sizing/association_test.cpp ClustersSeenInFewerThanThreeFramesAreDropped,
+        # and the same fruitlet seen in three frames: kept, unless min_views asks for four.
+        np.testing.assert_array_equal(fvp.associate([0, 1], [[0, 0, 0], [0.001, 0, 0]]), [-1, -1])
+        three = [[0, 0, 0], [0.001, 0, 0], [0.002, 0, 0]]
+        np.testing.assert_array_equal(fvp.associate([0, 1, 2], three), [0, 0, 0])
+        np.testing.assert_array_equal(fvp.associate([0, 1, 2], three, min_views=4), [-1, -1, -1])
+        # tau below the spacing: no edges, nothing associated.
+        np.testing.assert_array_equal(fvp.associate([0, 1, 2], three, tau=0.0009), [-1, -1, -1])
 
 
 class FitEllipse(unittest.TestCase):
