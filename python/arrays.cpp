@@ -19,7 +19,8 @@ cv::Mat bgrFromRgb(const py::array_t<std::uint8_t, py::array::c_style | py::arra
 Pose poseFromMatrix(const Eigen::Matrix4d& matrix) {
   const Eigen::Matrix3d rotation = matrix.topLeftCorner<3, 3>();
   const bool rigid =
-      (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+      (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <
+          1e-6 &&
       rotation.determinant() > 0 &&
       (matrix.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() < 1e-12;
   if (!rigid)

@@ -22,11 +22,16 @@ namespace py = pybind11;
 /// The NumPy dtype of an OpenCV depth (CV_8U, CV_16U, CV_32F, ...).
 inline py::dtype dtypeOf(int depth) {
   switch (depth) {
-    case CV_8U: return py::dtype::of<std::uint8_t>();
-    case CV_16U: return py::dtype::of<std::uint16_t>();
-    case CV_32F: return py::dtype::of<float>();
-    case CV_64F: return py::dtype::of<double>();
-    default: throw std::invalid_argument("unsupported OpenCV depth " + std::to_string(depth));
+    case CV_8U:
+      return py::dtype::of<std::uint8_t>();
+    case CV_16U:
+      return py::dtype::of<std::uint16_t>();
+    case CV_32F:
+      return py::dtype::of<float>();
+    case CV_64F:
+      return py::dtype::of<double>();
+    default:
+      throw std::invalid_argument("unsupported OpenCV depth " + std::to_string(depth));
   }
 }
 
@@ -39,8 +44,8 @@ inline py::array toArray(cv::Mat mat, bool reverse_channels = false) {
   const auto pixel = static_cast<py::ssize_t>(owner->elemSize());
   const auto value = static_cast<py::ssize_t>(owner->elemSize1());
   if (owner->channels() == 1)
-    return py::array(dtypeOf(owner->depth()), {owner->rows, owner->cols}, {row, pixel},
-                     owner->data, base);
+    return py::array(dtypeOf(owner->depth()), {owner->rows, owner->cols}, {row, pixel}, owner->data,
+                     base);
   std::uint8_t* first = owner->data;
   py::ssize_t channel = value;
   if (reverse_channels) {
@@ -75,7 +80,6 @@ Pose poseFromMatrix(const Eigen::Matrix4d& matrix);
 
 /// An N x 3 array of float64 as points.
 std::vector<Eigen::Vector3d> pointsFromArray(
-    const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
-    const char* what);
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& points, const char* what);
 
 }  // namespace fvp::python

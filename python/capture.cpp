@@ -13,9 +13,10 @@ namespace fvp::python {
 namespace {
 
 void bindCamera(py::module_& m) {
-  py::class_<StereoCamera>(m, "StereoCamera",
-                           "Rectified pinhole stereo camera: the left camera's intrinsics (pixels,\n"
-                           "(0, 0) at the centre of the top-left pixel) and the baseline (metres).")
+  py::class_<StereoCamera>(
+      m, "StereoCamera",
+      "Rectified pinhole stereo camera: the left camera's intrinsics (pixels,\n"
+      "(0, 0) at the centre of the top-left pixel) and the baseline (metres).")
       .def(py::init<double, double, double, double, int, int, double>(), py::arg("fx"),
            py::arg("fy"), py::arg("cx"), py::arg("cy"), py::arg("width"), py::arg("height"),
            py::arg("baseline"))
@@ -104,7 +105,8 @@ void bindCaptureFolder(py::module_& m) {
           [](const CaptureFolder& c, FrameId id, const Eigen::Matrix4d& pose) {
             c.writePose(id, poseFromMatrix(pose));
           },
-          py::arg("id"), py::arg("pose"), "Writes poses/NNNNNN.yaml from a 4x4 camera-to-world pose.")
+          py::arg("id"), py::arg("pose"),
+          "Writes poses/NNNNNN.yaml from a 4x4 camera-to-world pose.")
       .def(
           "write_left_image",
           [](const CaptureFolder& c, FrameId id, const Image<std::uint8_t>& rgb) {
@@ -135,9 +137,8 @@ void bindCaptureFolder(py::module_& m) {
           "validate", [](const CaptureFolder& c) { c.validate(); },
           "Checks the folder (every stream complete, sizes equal camera_info's); fvp.Error\n"
           "naming the first offending file.")
-      .def("__repr__", [](const CaptureFolder& c) {
-        return "CaptureFolder('" + c.root().string() + "')";
-      });
+      .def("__repr__",
+           [](const CaptureFolder& c) { return "CaptureFolder('" + c.root().string() + "')"; });
 }
 
 }  // namespace

@@ -68,8 +68,7 @@ const std::map<std::string, Setter>& setters() {
        [](SizingOptions& o, py::handle v) {
          o.final_size.aggregate = parseAggregate(v.cast<std::string>());
        }},
-      {"min_pixels",
-       [](SizingOptions& o, py::handle v) { o.ellipse.min_pixels = v.cast<int>(); }},
+      {"min_pixels", [](SizingOptions& o, py::handle v) { o.ellipse.min_pixels = v.cast<int>(); }},
       {"edge_px", [](SizingOptions& o, py::handle v) { o.ellipse.edge_px = v.cast<double>(); }},
       {"min_fill",
        [](SizingOptions& o, py::handle v) { o.final_size.min_fill = v.cast<double>(); }},

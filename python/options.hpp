@@ -12,8 +12,8 @@ namespace fvp::python {
 
 /// The options of `kwargs` (a **kwargs dict); TypeError naming `function` for a keyword not in
 /// `accepted`, ValueError for a bad value.
-SizingOptions sizingOptions(const pybind11::dict& kwargs,
-                            const std::vector<std::string>& accepted, const char* function);
+SizingOptions sizingOptions(const pybind11::dict& kwargs, const std::vector<std::string>& accepted,
+                            const char* function);
 
 /// The registration keywords (bound, scale, refine_scale, no_refine,
 /// fixed_frame, max_iterations), the association ones (tau, min_views),

@@ -21,7 +21,8 @@ py::dict runSessionBinding(const std::filesystem::path& scene_path, const std::s
                            double scale, const std::string& compute_time, bool wind, bool noise,
                            std::uint64_t workspace_samples, unsigned threads) {
   if (!(budget >= 0)) throw py::value_error("run_session: budget must be >= 0");
-  if (!(scale > 0.05 && scale <= 4)) throw py::value_error("run_session: scale must be in (0.05, 4]");
+  if (!(scale > 0.05 && scale <= 4))
+    throw py::value_error("run_session: scale must be in (0.05, 4]");
   SessionConfig config;
   config.planner = loadPlannerConfig(findPlannerConfig(planner));
   config.output = out;

@@ -99,7 +99,8 @@ void bindScene(py::module_& sim) {
           "'bi-axis'; foliage 'low', 'medium' or 'high'. Same arguments, same scene.")
       .def_static("read", &sim::readScene, py::arg("path"), "Reads a scene YAML (fvp-sim-scene).")
       .def(
-          "write", [](const Scene& s, const std::filesystem::path& path) { sim::writeScene(path, s); },
+          "write",
+          [](const Scene& s, const std::filesystem::path& path) { sim::writeScene(path, s); },
           py::arg("path"), "Writes the scene YAML (same scene, byte-identical file).")
       .def(
           "write_ground_truth",
@@ -116,7 +117,9 @@ void bindScene(py::module_& sim) {
                              "axes (3x3, columns along the radii), diameter_mm (caliper).")
       .def_property_readonly(
           "target_fruitlets",
-          [](const Scene& s) { return s.clusters.at(static_cast<std::size_t>(s.target_cluster)).fruitlets; },
+          [](const Scene& s) {
+            return s.clusters.at(static_cast<std::size_t>(s.target_cluster)).fruitlets;
+          },
           "Ids of the target cluster's fruitlets (those of ground_truth.yaml).")
       .def(
           "frontal_view",
@@ -133,7 +136,8 @@ void bindScene(py::module_& sim) {
 
 void bindRenderer(py::module_& sim) {
   static const std::string render_function_doc =
-      std::string(kRenderDoc) + "\nBuilds a Renderer for the one frame; keep a fvp.sim.Renderer to render many.";
+      std::string(kRenderDoc) +
+      "\nBuilds a Renderer for the one frame; keep a fvp.sim.Renderer to render many.";
   py::class_<Renderer>(sim, "Renderer",
                        "The Embree scene of one Scene: build once, render many frames.")
       .def(py::init([](const Scene& scene) {
@@ -157,14 +161,14 @@ void bindRenderer(py::module_& sim) {
       },
       py::arg("scene"), py::arg("pose"), py::kw_only(), py::arg("camera") = py::none(),
       py::arg("wind") = true, py::arg("noise") = true, py::arg("seed") = 0,
-      py::arg("antialias") = true,
-      render_function_doc.c_str());
+      py::arg("antialias") = true, render_function_doc.c_str());
 }
 
 }  // namespace
 
 void bindSim(py::module_& m) {
-  py::module_ sim = m.def_submodule("sim", "The simulator: procedural scenes and stereo rendering.");
+  py::module_ sim =
+      m.def_submodule("sim", "The simulator: procedural scenes and stereo rendering.");
   bindScene(sim);
   bindRenderer(sim);
 }

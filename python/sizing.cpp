@@ -167,7 +167,8 @@ py::array_t<int> associateBinding(const Ids& frame_ids, const Points& positions,
   else
     for (std::size_t i = 0; i < detections.size(); ++i) detections[i] = static_cast<int>(i);
   std::vector<AssociationNode> nodes;
-  for (std::size_t i = 0; i < points.size(); ++i) nodes.push_back({frames[i], detections[i], points[i]});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    nodes.push_back({frames[i], detections[i], points[i]});
   std::vector<AssociationRow> rows;
   {
     py::gil_scoped_release release;
