@@ -14,15 +14,22 @@ const std::vector<std::string> kAssociationKeywords = {"tau", "min_views"};
 const std::vector<std::string> kCentroidKeywords = {"no_attention", "surface_centroids"};
 const std::vector<std::string> kSizeKeywords = {"disparity", "final",    "min_pixels",
                                                 "edge_px",   "min_fill", "min_aspect"};
-
-std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
+const std::vector<std::string> kSizeFolderKeywords = [] {
+  std::vector<std::string> all;
+  for (const auto* group :
+       {&kSizeKeywords, &kAssociationKeywords, &kRegistrationKeywords, &kCentroidKeywords})
+    all.insert(all.end(), group->begin(), group->end());
+  return all;
+}();
+const std::vector<std::string> kEllipseKeywords = {"statistic", "min_pixels", "edge_px"};
 
 namespace {
 
-using Setter = std::function<void(SizingOptions&, py::handle)>;
+// How a keyword sets its option, and reads it back (for the defaults in docstrings).
+struct Keyword {
+  std::function<void(SizingOptions&, py::handle)> set;
+  std::function<py::object(SizingOptions)> get;  // from a copy
+};
 
 DisparityStatistic parseStatistic(const std::string& name) {
   if (name == "median") return DisparityStatistic::Median;
@@ -36,44 +43,65 @@ SizeAggregate parseAggregate(const std::string& name) {
   throw py::value_error("final wants 'largest' or 'median', not '" + name + "'");
 }
 
-const std::map<std::string, Setter>& setters() {
-  static const std::map<std::string, Setter> table = {
-      {"bound", [](SizingOptions& o, py::handle v) { o.registration.bound = v.cast<double>(); }},
-      {"scale", [](SizingOptions& o, py::handle v) { o.registration.scale = v.cast<double>(); }},
+const char* statisticName(DisparityStatistic s) {
+  return s == DisparityStatistic::Median ? "median" : "max";
+}
+
+const char* aggregateName(SizeAggregate a) {
+  return a == SizeAggregate::Largest ? "largest" : "median";
+}
+
+// A keyword for a plain option field (number or flag) and for a negated flag.
+template <typename T>
+Keyword field(T& (*of)(SizingOptions&)) {
+  return {[of](SizingOptions& o, py::handle v) { of(o) = v.cast<T>(); },
+          [of](SizingOptions o) { return py::cast(of(o)); }};
+}
+Keyword negated(bool& (*of)(SizingOptions&)) {
+  return {[of](SizingOptions& o, py::handle v) { of(o) = !v.cast<bool>(); },
+          [of](SizingOptions o) { return py::cast(!of(o)); }};
+}
+
+const std::map<std::string, Keyword>& keywords() {
+  const Keyword statistic = {
+      [](SizingOptions& o, py::handle v) {
+        o.ellipse.disparity = parseStatistic(v.cast<std::string>());
+      },
+      [](SizingOptions o) { return py::cast(statisticName(o.ellipse.disparity)); }};
+  static const std::map<std::string, Keyword> table = {
+      {"bound", field<double>([](SizingOptions& o) -> double& { return o.registration.bound; })},
+      {"scale", field<double>([](SizingOptions& o) -> double& { return o.registration.scale; })},
       {"refine_scale",
-       [](SizingOptions& o, py::handle v) {
-         if (v.is_none() || (py::isinstance<py::str>(v) && v.cast<std::string>() == "auto"))
-           o.registration.refine_scale.reset();
-         else
-           o.registration.refine_scale = v.cast<double>();
-       }},
-      {"no_refine",
-       [](SizingOptions& o, py::handle v) { o.registration.refine = !v.cast<bool>(); }},
-      {"fixed_frame",
-       [](SizingOptions& o, py::handle v) { o.registration.mean_frame = !v.cast<bool>(); }},
+       {[](SizingOptions& o, py::handle v) {
+          if (v.is_none() || (py::isinstance<py::str>(v) && v.cast<std::string>() == "auto"))
+            o.registration.refine_scale.reset();
+          else
+            o.registration.refine_scale = v.cast<double>();
+        },
+        [](SizingOptions o) { return py::cast(o.registration.refine_scale); }}},
+      {"no_refine", negated([](SizingOptions& o) -> bool& { return o.registration.refine; })},
+      {"fixed_frame", negated([](SizingOptions& o) -> bool& { return o.registration.mean_frame; })},
       {"max_iterations",
-       [](SizingOptions& o, py::handle v) { o.registration.max_iterations = v.cast<int>(); }},
-      {"tau", [](SizingOptions& o, py::handle v) { o.association.tau = v.cast<double>(); }},
-      {"min_views",
-       [](SizingOptions& o, py::handle v) { o.association.min_cluster = v.cast<int>(); }},
+       field<int>([](SizingOptions& o) -> int& { return o.registration.max_iterations; })},
+      {"tau", field<double>([](SizingOptions& o) -> double& { return o.association.tau; })},
+      {"min_views", field<int>([](SizingOptions& o) -> int& { return o.association.min_cluster; })},
       {"no_attention",
-       [](SizingOptions& o, py::handle v) { o.centroids.use_attention = !v.cast<bool>(); }},
+       negated([](SizingOptions& o) -> bool& { return o.centroids.use_attention; })},
       {"surface_centroids",
-       [](SizingOptions& o, py::handle v) { o.centroids.surface_to_centre = !v.cast<bool>(); }},
-      {"disparity",
-       [](SizingOptions& o, py::handle v) {
-         o.ellipse.disparity = parseStatistic(v.cast<std::string>());
-       }},
+       negated([](SizingOptions& o) -> bool& { return o.centroids.surface_to_centre; })},
+      {"disparity", statistic},
+      {"statistic", statistic},  // fit_ellipse's name: `disparity` is the image there
       {"final",
-       [](SizingOptions& o, py::handle v) {
-         o.final_size.aggregate = parseAggregate(v.cast<std::string>());
-       }},
-      {"min_pixels", [](SizingOptions& o, py::handle v) { o.ellipse.min_pixels = v.cast<int>(); }},
-      {"edge_px", [](SizingOptions& o, py::handle v) { o.ellipse.edge_px = v.cast<double>(); }},
+       {[](SizingOptions& o, py::handle v) {
+          o.final_size.aggregate = parseAggregate(v.cast<std::string>());
+        },
+        [](SizingOptions o) { return py::cast(aggregateName(o.final_size.aggregate)); }}},
+      {"min_pixels", field<int>([](SizingOptions& o) -> int& { return o.ellipse.min_pixels; })},
+      {"edge_px", field<double>([](SizingOptions& o) -> double& { return o.ellipse.edge_px; })},
       {"min_fill",
-       [](SizingOptions& o, py::handle v) { o.final_size.min_fill = v.cast<double>(); }},
+       field<double>([](SizingOptions& o) -> double& { return o.final_size.min_fill; })},
       {"min_aspect",
-       [](SizingOptions& o, py::handle v) { o.final_size.min_aspect = v.cast<double>(); }},
+       field<double>([](SizingOptions& o) -> double& { return o.final_size.min_aspect; })},
   };
   return table;
 }
@@ -92,13 +120,28 @@ SizingOptions sizingOptions(const py::dict& kwargs, const std::vector<std::strin
                            name + "' (accepted: " + list + ")");
     }
     try {
-      setters().at(name)(options, value);
+      keywords().at(name).set(options, value);
     } catch (const py::cast_error&) {
       throw py::type_error(std::string(function) + "(): " + name + "=" +
                            py::repr(value).cast<std::string>() + " has the wrong type");
     }
   }
   return options;
+}
+
+std::string describeDefaults(const std::vector<std::string>& accepted) {
+  const SizingOptions defaults;
+  std::string text, line;
+  for (const std::string& name : accepted) {
+    const std::string item =
+        name + "=" + py::repr(keywords().at(name).get(defaults)).cast<std::string>();
+    if (!line.empty() && line.size() + item.size() + 2 > 76) {
+      text += line + ",\n";
+      line.clear();
+    }
+    line += (line.empty() ? "  " : ", ") + item;
+  }
+  return text + line;
 }
 
 }  // namespace fvp::python

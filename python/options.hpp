@@ -15,6 +15,9 @@ namespace fvp::python {
 SizingOptions sizingOptions(const pybind11::dict& kwargs, const std::vector<std::string>& accepted,
                             const char* function);
 
+/// "  name=default, ..." for the docstrings, wrapped at 80 columns.
+std::string describeDefaults(const std::vector<std::string>& accepted);
+
 /// The registration keywords (bound, scale, refine_scale, no_refine,
 /// fixed_frame, max_iterations), the association ones (tau, min_views),
 /// the centroid ones (no_attention, surface_centroids) and the ellipse and
@@ -23,8 +26,9 @@ extern const std::vector<std::string> kRegistrationKeywords;
 extern const std::vector<std::string> kAssociationKeywords;
 extern const std::vector<std::string> kCentroidKeywords;
 extern const std::vector<std::string> kSizeKeywords;
-
-/// `a` followed by `b`.
-std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b);
+/// size_folder's: all of the above. fit_ellipse's: statistic (its name for
+/// disparity, the image there), min_pixels, edge_px.
+extern const std::vector<std::string> kSizeFolderKeywords;
+extern const std::vector<std::string> kEllipseKeywords;
 
 }  // namespace fvp::python

@@ -85,11 +85,7 @@ std::vector<SizeRow> sizeFolder(const fs::path& folder, const std::optional<fs::
 py::list sizeFolderBinding(const fs::path& folder, const std::optional<fs::path>& out, bool write,
                            bool redo, const py::kwargs& kwargs) {
   if (out && !write) throw py::value_error("size_folder: out= is where write=True writes");
-  const SizingOptions options =
-      sizingOptions(kwargs,
-                    join(join(join(kRegistrationKeywords, kAssociationKeywords), kCentroidKeywords),
-                         kSizeKeywords),
-                    "size_folder");
+  const SizingOptions options = sizingOptions(kwargs, kSizeFolderKeywords, "size_folder");
   std::vector<SizeRow> sizes;
   {
     py::gil_scoped_release release;
@@ -182,11 +178,7 @@ py::array_t<int> associateBinding(const Ids& frame_ids, const Points& positions,
 py::object fitEllipseBinding(const Image<std::uint16_t>& mask, const Image<float>& disparity,
                              double baseline, const std::optional<int>& detection,
                              const py::kwargs& kwargs) {
-  py::dict renamed;  // "statistic" here, since `disparity` is the image
-  for (const auto& [key, value] : kwargs)
-    renamed[key.cast<std::string>() == "statistic" ? py::str("disparity") : key] = value;
-  const EllipseOptions options =
-      sizingOptions(renamed, {"disparity", "min_pixels", "edge_px"}, "fit_ellipse").ellipse;
+  const EllipseOptions options = sizingOptions(kwargs, kEllipseKeywords, "fit_ellipse").ellipse;
   cv::Mat labels = wrapImage(mask, "mask");
   const cv::Mat disparities = wrapImage(disparity, "disparity");
   int label = detection.value_or(1);
@@ -242,12 +234,19 @@ py::dict evaluateBinding(const py::object& sizes, const fs::path& ground_truth, 
   return d;
 }
 
+// A docstring that lives as long as the module (pybind11 keeps the pointer).
+const char* keep(std::string text) {
+  static std::vector<std::unique_ptr<std::string>> docs;
+  docs.push_back(std::make_unique<std::string>(std::move(text)));
+  return docs.back()->c_str();
+}
+
 }  // namespace
 
 void bindSizing(py::module_& m) {
   m.def("size_folder", &sizeFolderBinding, py::arg("path"), py::kw_only(),
         py::arg("out") = py::none(), py::arg("write") = false, py::arg("redo") = false,
-        R"(The fvp-size pipeline on one capture folder: centroids, registration,
+        keep(R"(The fvp-size pipeline on one capture folder: centroids, registration,
 association, an ellipse per associated mask and each fruitlet's size.
 
 Returns one dict per fruitlet with the columns of sizes.csv: fruitlet, size_mm,
@@ -256,44 +255,43 @@ position, world, metres). Tables already in the folder (centroids.csv, ...) are
 used as fvp-size uses them; redo=True recomputes them. Nothing is written
 unless write=True (then into `out`, default the folder, as fvp-size --out).
 
-Keyword options are fvp-size's flags with '-' -> '_', same defaults:
-  disparity='median'|'max', final='largest'|'median', min_pixels=5,
-  edge_px=0.3, min_fill=0.9, min_aspect=0.8, tau=0.007, min_views=3,
-  bound=0.01, scale=0.007, refine_scale=None (auto), no_refine=False,
-  fixed_frame=False, max_iterations=200, no_attention=False,
-  surface_centroids=False.
-Raises fvp.Error naming the file for bad input. Releases the GIL.)");
+Raises fvp.Error naming the file for bad input. Releases the GIL.
+
+Keyword options are fvp-size's flags with '-' -> '_' (disparity 'median' or
+'max', final 'largest' or 'median', refine_scale None = auto), same defaults:
+)" + describeDefaults(kSizeFolderKeywords)));
 
   m.def("register", &registerBinding, py::arg("frames"), py::arg("positions"), py::arg("poses"),
-        R"(Robust global registration of fruitlet centroids (fvp-register's solver).
+        keep(R"(Robust global registration of fruitlet centroids (fvp-register's solver).
 
 frames: (N,) frame id of each centroid; positions: (N, 3) world centroids,
 metres; poses: {frame: 4x4 camera-to-world}. Returns a dict: offsets
 {frame: (3,) offset in the camera frame}, registered (N, 3) = position +
 R_frame @ offset, fixed_frame, initial_cost, final_cost, iterations,
-refine_scale, converged. Keywords: bound, scale, refine_scale, no_refine,
-fixed_frame, max_iterations (fvp-register's flags). Releases the GIL.)");
+refine_scale, converged. Releases the GIL. Keywords (fvp-register's flags):
+)" + describeDefaults(kRegistrationKeywords)));
 
   m.def("associate", &associateBinding, py::arg("frames"), py::arg("positions"),
         py::arg("detections") = py::none(),
-        R"(HCS association of registered centroids across frames (fvp-associate).
+        keep(R"(HCS association of registered centroids across frames (fvp-associate).
 
 frames: (N,) frame ids; positions: (N, 3) registered positions, metres;
 detections: (N,) labels carried along (default 0..N-1). Returns an (N,) int
 array: the fruitlet of each detection (0, 1, ... numbered by first node), -1
-when dropped. Keywords: tau=0.007 (edge distance, metres), min_views=3.
-Releases the GIL.)");
+when dropped. Releases the GIL. Keywords (tau: edge distance, metres):
+)" + describeDefaults(kAssociationKeywords)));
 
   m.def("fit_ellipse", &fitEllipseBinding, py::arg("mask"), py::arg("disparity"),
         py::arg("baseline"), py::arg("detection") = py::none(),
-        R"(The ellipse and size of one detection (fvp-size's per-view sizing).
+        keep(R"(The ellipse and size of one detection (fvp-size's per-view sizing).
 
 mask: H x W labels (any integer or bool dtype; with detection=None every
 nonzero pixel is the detection); disparity: H x W float, pixels, <= 0 or NaN
 invalid; baseline: metres. Returns a dict with the columns of ellipses.csv
 (cx, cy, major_px, minor_px, angle_deg, disparity_px, size_mm, fill), or None
-when the mask is too small or has no valid disparity. Keywords:
-statistic='median'|'max' (fvp-size --disparity), min_pixels=5, edge_px=0.3.)");
+when the mask is too small or has no valid disparity. Keywords (statistic
+'median' or 'max' is fvp-size's --disparity):
+)" + describeDefaults(kEllipseKeywords)));
 
   m.def("evaluate", &evaluateBinding, py::arg("sizes"), py::arg("ground_truth"),
         py::arg("gate") = MatchOptions{}.gate,

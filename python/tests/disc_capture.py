@@ -1,6 +1,7 @@
-"""A hand-made capture folder of flat discs with known diameters, written with
-NumPy and Pillow only (16-bit PNG masks, .npy disparities, camera_info and pose
-YAML), so the tests know every answer independently of fvp.
+"""A hand-made capture folder of flat discs with known diameters: masks (16-bit
+PNG) and disparities (.npy) drawn here with NumPy and Pillow, poses written as
+YAML, so the tests know every answer independently of fvp's sizing. Only
+camera_info is written by fvp (CaptureFolder.create).
 
 Each camera looks along +z with identity rotation; each frame's camera is
 displaced by a known `shift` (camera frame) that registration must undo.
@@ -10,6 +11,8 @@ import os
 
 import numpy as np
 from PIL import Image
+
+import fvp
 
 W, H, F, B = 480, 360, 1000.0, 0.06
 CX, CY = (W - 1) / 2, (H - 1) / 2
@@ -22,25 +25,11 @@ MISSED = {(2, 1)}  # (frame, fruitlet) not detected
 SPURIOUS = {0: (0.0, -0.04, 0.3, 9.0)}  # frame -> a disc seen in that frame only
 
 
-def _camera_info(path, name, tx):
-    k = [F, 0, CX, 0, F, CY, 0, 0, 1]
-    p = [F, 0, CX, tx, 0, F, CY, 0, 0, 0, 1, 0]
-    fmt = lambda v: "[" + ", ".join(repr(float(x)) for x in v) + "]"
-    with open(path, "w") as f:
-        f.write(f"image_width: {W}\nimage_height: {H}\ncamera_name: {name}\n"
-                f"camera_matrix:\n  rows: 3\n  cols: 3\n  data: {fmt(k)}\n"
-                "distortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n"
-                "  data: [0, 0, 0, 0, 0]\nrectification_matrix:\n  rows: 3\n  cols: 3\n"
-                "  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-                f"projection_matrix:\n  rows: 3\n  cols: 4\n  data: {fmt(p)}\n")
-
-
 def write(folder):
     """Writes the capture into `folder` (created) with its ground_truth.yaml."""
-    for sub in ("camera_info", "poses", "masks", "disparities"):
-        os.makedirs(os.path.join(folder, sub))
-    _camera_info(os.path.join(folder, "camera_info/left.yaml"), "left", 0.0)
-    _camera_info(os.path.join(folder, "camera_info/right.yaml"), "right", -F * B)
+    fvp.CaptureFolder.create(folder, fvp.StereoCamera(F, F, CX, CY, W, H, B))
+    for sub in ("poses", "masks", "disparities"):
+        os.makedirs(os.path.join(folder, sub), exist_ok=True)
     with open(os.path.join(folder, "ground_truth.yaml"), "w") as f:
         f.write("fruitlets:\n")
         for k, (x, y, z, d) in enumerate(FRUITLETS):
@@ -66,8 +55,3 @@ def write(folder):
         Image.fromarray(labels).save(os.path.join(folder, "masks/%06d.png" % i))
         np.save(os.path.join(folder, "disparities/%06d.npy" % i), disparity)
 
-
-def detections_per_frame():
-    """The number of discs each frame sees."""
-    return [len(FRUITLETS) - sum((i, k) in MISSED for k in range(len(FRUITLETS))) + (i in SPURIOUS)
-            for i in range(len(CAMERAS))]
