@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <pybind11/stl.h>
+
 #include <algorithm>
 #include <functional>
 #include <map>
