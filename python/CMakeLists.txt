@@ -29,6 +29,7 @@ file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # NO_EXTRAS: no link-time optimisation (a slow, noisy link) and no stripping.
 pybind11_add_module(fvp_python NO_EXTRAS ${binding_sources})
 target_link_libraries(fvp_python PRIVATE fvp::fvp opencv_imgproc)
+target_compile_definitions(fvp_python PRIVATE FVP_VERSION="${PROJECT_VERSION}")
 fvp_set_warnings(fvp_python)
 # GCC 12 sees Eigen's moved-from temporary in pybind11's Eigen type caster
 # (pybind11/eigen/matrix.h, `value = Type(...)`) as maybe-uninitialized: a

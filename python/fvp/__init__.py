@@ -11,6 +11,7 @@ from ._fvp import (  # noqa: F401
     CaptureFolder,
     Error,
     StereoCamera,
+    __version__,
     associate,
     evaluate,
     fit_ellipse,

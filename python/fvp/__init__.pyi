@@ -9,6 +9,8 @@ from . import sim as sim
 
 _Path = Union[str, os.PathLike]
 
+__version__: str
+
 class Error(RuntimeError):
     path: Optional[str]
     problem: str
