@@ -14,6 +14,10 @@ packages=(
   libceres-dev libgtest-dev libgmock-dev libbenchmark-dev
   # The single-node Slurm cluster of scripts/slurm/local-cluster.sh and its test.
   slurm-wlm munge
+  # The Python bindings (python/) and their example's plots.
+  python3-dev pybind11-dev python3-numpy python3-matplotlib
+  # scripts/step-driver.py and the step-loop test read next.yaml.
+  python3-yaml
 )
 
 missing=()

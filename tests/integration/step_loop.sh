@@ -9,12 +9,12 @@ scene=$WORK/scene.yaml
 common=(--compute-time fixed --budget 120 --workspace "$SOURCE/data/robots/workspace.bt")
 "$TOOLS/fvp-run" --scene "$scene" --planner fvp --seed 7 --scale 0.5 "${common[@]}" \
   -o "$WORK/run" --quiet 2> "$WORK/run.log" || { cat "$WORK/run.log" >&2; fail "fvp-run"; }
-python3 "$SOURCE/scripts/step-driver.py" "$scene" "$WORK/step" --steps 5 --seed 7 --scale 0.5 \
+/usr/bin/python3 "$SOURCE/scripts/step-driver.py" "$scene" "$WORK/step" --steps 5 --seed 7 --scale 0.5 \
   --tools "$TOOLS" -- "${common[@]}" > "$WORK/driver.log" 2>&1 \
   || { cat "$WORK/driver.log" >&2; fail "step-driver"; }
 
 # The same poses, frame for frame (fvp-run's are the in-memory ones it wrote).
-python3 - "$WORK/run" "$WORK/step" <<'PY' || fail "fvp-step and fvp-run took different poses"
+/usr/bin/python3 - "$WORK/run" "$WORK/step" <<'PY' || fail "fvp-step and fvp-run took different poses"
 import os, sys, yaml
 run, step = sys.argv[1:]
 frames = sorted(os.listdir(os.path.join(step, "poses")))
@@ -68,7 +68,7 @@ expect_refused "$f" "two new frames" "one call integrates one frame"
 
 # A frame taken 2 cm away from the pose asked for: integrated there, with a warning.
 f=$(copy offpose)
-python3 - "$f" <<'PY'
+/usr/bin/python3 - "$f" <<'PY'
 import sys, yaml
 folder = sys.argv[1]
 pose = yaml.safe_load(open(f"{folder}/next.yaml"))["pose"]
