@@ -24,7 +24,7 @@ include(Warnings)
 include(Sanitizers)
 include(FvpModule)
 
-# Every dependency of DESIGN.md section 2, all from Debian packages.
+# Every dependency of the modules (docs/design.md#modules), all from Debian packages.
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

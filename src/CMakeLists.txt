@@ -1,4 +1,4 @@
-# The modules of DESIGN.md section 2, in dependency order (the package config
+# The modules of docs/design.md#modules, in dependency order (the package config
 # relies on that order). FIND lists the packages whose types appear in a
 # module's public headers: a consumer of the installed package needs those.
 fvp_add_module(core
@@ -11,7 +11,7 @@ fvp_add_module(io
 fvp_add_module(map
   PUBLIC fvp::core octomap Threads::Threads
   PRIVATE yaml-cpp
-  FIND octomap)
+  FIND octomap Threads)
 fvp_add_module(robot
   PUBLIC fvp::core octomap
   PRIVATE urdfdom::urdfdom_model fcl ompl::ompl yaml-cpp Threads::Threads

@@ -5,7 +5,7 @@ target_include_directories(fvp_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fvp_tool_support PUBLIC fvp::core)
 fvp_set_warnings(fvp_tool_support)
 
-# One thin main per stage (DESIGN.md section 2), each linked to its module.
+# One thin main per stage (docs/design.md#modules), each linked to its module.
 fvp_add_tool(fvp-info io)
 fvp_add_tool(fvp-sim-scene sim)
 fvp_add_tool(fvp-sim-capture sim)

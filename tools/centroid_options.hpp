@@ -12,7 +12,7 @@ namespace fvp::cli {
 inline Args& declareCentroidOptions(Args& args) {
   return args.flag("no-attention", "keep centroid points outside attention.yaml's region")
       .flag("surface-centroids",
-            "centroids on the visible surface (DESIGN.md), not moved back to the fruitlet's "
+            "centroids on the visible surface (the paper's), not moved back to the fruitlet's "
             "centre");
 }
 

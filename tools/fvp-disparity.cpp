@@ -1,5 +1,5 @@
 // fvp-disparity: SGBM disparity maps from the rectified stereo pairs of
-// capture folders (DESIGN.md section 3), written to disparities/NNNNNN.tiff.
+// capture folders (docs/design.md#disparity), written to disparities/NNNNNN.tiff.
 #include <fvp/core/error.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/perception/disparity.hpp>

@@ -18,9 +18,9 @@ inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "
               topic +
                   "scale of the second, narrower stage, metres (auto: 3x the median "
                   "distance of matched centroids, at least 0.002)")
-      .flag("no-refine", topic + "the single stage at --scale (DESIGN.md)")
+      .flag("no-refine", topic + "the single stage at --scale (the paper's)")
       .flag("fixed-frame", topic +
-                               "offsets with the fixed frame at zero (DESIGN.md), not from the "
+                               "offsets with the fixed frame at zero, not from the "
                                "mean frame");
 }
 

@@ -197,7 +197,7 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
       const Fruitlet& f = scene.fruitlets[info.objects[hit.primitive]];
       const auto& rgb = palette()[f.color].rgb;
       // Segmentation assigns pixels to the nearest palette colour in HSV
-      // within 0.15 (DESIGN.md section 3). Every palette colour has V = 1, so
+      // within 0.15 (docs/design.md#segmentation). Every palette colour has V = 1, so
       // scaling the colour uniformly keeps hue and saturation exactly and
       // moves a pixel away from all palette colours alike: texture and
       // shading live in V only, within [~0.86, 1] inside the exposure distance.

@@ -41,7 +41,7 @@ Foliage parseFoliage(const std::string& name) {
 }
 
 const std::array<PaletteColor, 6>& palette() {
-  // DESIGN.md section 3, from the authors' code.
+  // docs/design.md#segmentation, from the authors' code.
   static const std::array<PaletteColor, 6> colors = {{
       {"purple", {255, 100, 255}},
       {"blue", {40, 40, 255}},

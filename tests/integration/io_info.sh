@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fvp-info on the hand-made capture folder tests/data/capture_handmade (written
-# by hand in the DESIGN.md section 4 format): the JSON must report it exactly,
+# by hand in the docs/design.md#capture-folder format): the JSON must report it exactly,
 # and each kind of damage must exit 1 naming the offending file.
 set -euo pipefail
 build=$1 source=$2

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The four sizing tools on two hand-made capture folders (written below in
-# the DESIGN.md section 4 format, with pure Python: 16-bit PNG masks, .npy
+# the docs/design.md#capture-folder format, with pure Python: 16-bit PNG masks, .npy
 # disparities). Each folder holds flat discs of known diameter seen by four
 # cameras, each frame shifted by a known offset in its camera frame, one
 # missed and one spurious detection: registration must undo the offsets,

@@ -1,6 +1,6 @@
 // Information gain against a brute-force ray march on a hand-built map: every
 // voxel a ray crosses is found by slab-testing all voxels near the ray, not by
-// stepping, and the counts follow DESIGN.md's definition.
+// stepping, and the counts follow docs/design.md#information-gain.
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the robot tests: the URDF under test and an independent model of
-// the robot written straight from the UR5's DH table (DESIGN.md section 3) and
+// the robot written straight from the UR5's DH table (docs/design.md#robot) and
 // the URDF's documented mounting offsets, not from fvp's kinematics code.
 
 #include <Eigen/Dense>

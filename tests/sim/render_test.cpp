@@ -202,7 +202,7 @@ double hsvDistance(const Vector3d& a, const Vector3d& b) {
   return std::sqrt(dh * dh + (a - b).tail<2>().squaredNorm());
 }
 
-// Segmentation (DESIGN.md section 3) assigns a pixel to the nearest palette
+// Segmentation (docs/design.md#segmentation) assigns a pixel to the nearest palette
 // colour in HSV within 0.15: every noise-free fruitlet pixel must qualify.
 TEST(SimRender, FruitletPixelsStayWithinTheSegmentationThresholdOfTheirColour) {
   std::vector<Fruitlet> fruitlets;

@@ -1,7 +1,7 @@
 #pragma once
 // YAML helpers shared by every file format and config: loading with errors
 // that name the file, required keys, and the vector/pose layouts of
-// DESIGN.md section 4.
+// docs/design.md#frames-and-conventions.
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The trials of a Table I experiment (DESIGN.md section 3; paper section VI):
+// The trials of a Table I experiment (docs/design.md#simulator; paper section VI):
 // for each tree topology and trial index one seeded scene, and every planner
 // variant run on the same scenes.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The capture folder of DESIGN.md section 4: what a planning session writes
+// The capture folder (docs/design.md#capture-folder): what a planning session writes
 // and what sizing reads. Frames are listed from the file names; each part of
 // a frame is loaded only when asked for.
 

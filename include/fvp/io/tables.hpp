@@ -1,5 +1,5 @@
 #pragma once
-// The sizing tables of DESIGN.md section 4 as typed rows, and metrics.json.
+// The sizing tables (docs/design.md#sizing-tables) as typed rows, and metrics.json.
 
 #include <Eigen/Core>
 #include <filesystem>

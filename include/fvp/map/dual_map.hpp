@@ -1,5 +1,5 @@
 #pragma once
-// The planner's map (DESIGN.md section 3, "Dual map"): a coarse OctoMap OcTree
+// The planner's map (docs/design.md#dual-map): a coarse OctoMap OcTree
 // (1 cm) over the whole scene and a fine ROI octree (3 mm) restricted to the
 // Attention Region sphere. Rays, both for integrating scans and for
 // information gain, walk the coarse tree outside the sphere and the fine tree

@@ -1,5 +1,5 @@
 #pragma once
-// ROI frontier targets (DESIGN.md section 3, "ROI targets"): the free
+// ROI frontier targets (docs/design.md#roi-frontiers): the free
 // 6-neighbours of ROI voxels that have at least one unknown 6-neighbour,
 // restricted to the Attention Region (the sampling tree). Voxels are leaves of
 // the ROI octree; neighbour states are read from that tree.

@@ -1,5 +1,5 @@
 #pragma once
-// Viewpoint information gain (DESIGN.md section 3, "Information gain"): a grid
+// Viewpoint information gain (docs/design.md#information-gain): a grid
 // of rays over the camera's field of view is cast through the map from the
 // camera centre, each stopping at the first occupied voxel (which is counted)
 // or at max_range.

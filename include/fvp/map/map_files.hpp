@@ -1,5 +1,5 @@
 #pragma once
-// Map files of a DualMap in a folder (DESIGN.md section 4):
+// Map files of a DualMap in a folder (docs/design.md#map-files):
 //   coarse.bt   standard OctoMap binary tree (opens in octovis); in single
 //               modes the single tree's occupancy
 //   coarse.ot   the coarse OcTree with full log-odds (dual mode only; lossless)

@@ -1,5 +1,5 @@
 #pragma once
-// The three occupancy classes the planner reasons with (DESIGN.md section 3):
+// The three occupancy classes the planner reasons with (docs/design.md#dual-map):
 // unknown = no node or 0.4 < p <= 0.6, free = p <= 0.4, occupied = p > 0.6.
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // AprilTag detection (libapriltag) with the tag's pose in the camera and world
 // frames.
 //
-// Tag frame (DESIGN.md section 4): origin at the tag centre, z out of the
+// Tag frame (docs/design.md#frames-and-conventions): origin at the tag centre, z out of the
 // tag's printed face (towards a camera that sees it), x to the right of the
 // upright tag image and y up. libapriltag's estimate_tag_pose reports a frame
 // with y down and z into the face; the two differ by a half turn about x.

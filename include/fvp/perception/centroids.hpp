@@ -1,5 +1,5 @@
 #pragma once
-// Fruitlet centroids (DESIGN.md section 3 "Centroids"): the mean of a
+// Fruitlet centroids (docs/design.md#centroids): the mean of a
 // detection's valid 3D points (world frame), keeping only points inside the
 // Attention Region when one is given, then moved from the visible surface to
 // the fruitlet's centre (see CentroidOptions::surface_to_centre). Both the
@@ -41,8 +41,8 @@ struct CentroidOptions {
   /// mean is moved 2r/3 away from the camera along its viewing ray, with r
   /// from the mask's spread (a disc of radius R has mean squared pixel
   /// distance R^2/2 from its centre). Without it, the positions of a fruitlet
-  /// seen from one side are off by ~3 mm toward the cameras (DESIGN.md keeps
-  /// the plain mean: false).
+  /// seen from one side are off by ~3 mm toward the cameras (the paper keeps
+  /// the plain mean: false; docs/design.md#centroids-at-the-fruitlet-centre).
   bool surface_to_centre = true;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // Stereo disparity of a rectified pair with OpenCV's semi-global block
-// matching, with the reference parameters of DESIGN.md section 3.
+// matching, with the reference parameters of docs/design.md#disparity.
 
 #include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>

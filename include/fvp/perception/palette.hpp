@@ -1,5 +1,5 @@
 #pragma once
-// The six fruitlet colours of the simulator (DESIGN.md section 3) and the
+// The six fruitlet colours of the simulator (docs/design.md#segmentation) and the
 // HSV distance used to assign pixels to them.
 
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// Fruitlet instance segmentation of simulated images (DESIGN.md section 3):
+// Fruitlet instance segmentation of simulated images (docs/design.md#segmentation):
 // each pixel goes to the nearest palette colour in HSV when within a
 // threshold; the pixels of one colour are split into instances by DBSCAN on
 // their 3D points (fruitlets of one colour in different clusters are far

@@ -1,5 +1,5 @@
 #pragma once
-// The target cluster and its Attention Region (DESIGN.md section 3): fruitlet
+// The target cluster and its Attention Region (docs/design.md#target-cluster): fruitlet
 // centroids of one image become unit impulses in a 3D grid smoothed by a
 // Gaussian; the density's local maxima are cluster centres; each fruitlet
 // goes to the nearest centre; the centre nearest the AprilTag is the target;

@@ -1,5 +1,5 @@
 #pragma once
-// The time budget of a session (DESIGN.md section 3, "Time budget"): planner
+// The time budget of a session (docs/design.md#time-budget): planner
 // compute (sampling, IG, IK + motion planning, map update) as measured, plus
 // the simulated trajectory durations, plus a fixed latency per capture.
 // Rendering and the simulated camera pipeline are not charged.

@@ -1,6 +1,6 @@
 #pragma once
-// A planner variant of the paper's Table I (DESIGN.md section 3, "Planner
-// variants"), as loaded from data/configs/<name>.yaml:
+// A planner variant of the paper's Table I (docs/design.md#planner-variants),
+// as loaded from data/configs/<name>.yaml:
 //
 //   name: fvp
 //   description: one line

@@ -1,5 +1,5 @@
 #pragma once
-// Viewpoint sampling (DESIGN.md section 3, "Viewpoints"): candidates on
+// Viewpoint sampling (docs/design.md#viewpoint-sampling): candidates on
 // partial spheres around targets, the camera looking at the target.
 //
 // Every cap is centred on `axis`, the direction from the scene toward the

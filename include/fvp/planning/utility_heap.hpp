@@ -1,6 +1,6 @@
 #pragma once
-// The planner's max-heap of scored candidates (DESIGN.md section 3,
-// "Utility"): the highest utility first; equal utilities in sampling order,
+// The planner's max-heap of scored candidates (docs/design.md#utility): the
+// highest utility first; equal utilities in sampling order,
 // so a run does not depend on the standard library's heap internals.
 
 #include <cstddef>

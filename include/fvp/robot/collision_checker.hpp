@@ -40,7 +40,7 @@ class CollisionChecker {
   ~CollisionChecker();
 
   /// The obstacle map in world coordinates: voxels with occupancy probability
-  /// above `occupied_probability` are obstacles (DESIGN.md: occupied p > 0.6);
+  /// above `occupied_probability` are obstacles (docs/design.md#dual-map: occupied p > 0.6);
   /// unknown space is not. nullptr removes the environment. The octree is
   /// read at every check (not copied): after changing it in place, make no
   /// check concurrently with the change.

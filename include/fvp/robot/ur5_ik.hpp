@@ -1,6 +1,6 @@
 #pragma once
 // Closed-form inverse kinematics of the UR5 arm (standard DH of the CB3,
-// DESIGN.md section 3). This is the one place where kinematics are not read
+// docs/design.md#robot). This is the one place where kinematics are not read
 // from the URDF; Ur5Geometry::verify checks that a loaded model agrees with it.
 
 #include <fvp/core/pose.hpp>

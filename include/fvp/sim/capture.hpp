@@ -1,6 +1,6 @@
 #pragma once
 // Rendering a scene at a list of camera poses into a capture folder
-// (DESIGN.md section 4), with optional exact truth and a preview.
+// (docs/design.md#capture-folder), with optional exact truth and a preview.
 //
 // Capture folder contents written:
 //   camera_info/{left,right}.yaml, images/{left,right}/NNNNNN.png, poses/NNNNNN.yaml,

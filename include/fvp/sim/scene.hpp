@@ -3,7 +3,7 @@
 // leaves and a hanging AprilTag, everything needed to re-render it, and its
 // ground truth.
 //
-// World frame (DESIGN.md section 4): metres, z up. The trunk stands at the
+// World frame (docs/design.md#frames-and-conventions): metres, z up. The trunk stands at the
 // origin; the orchard row runs along x. The ROBOT SIDE is y < 0: the target
 // cluster sits on the -y face of the canopy, the tag faces -y, and a camera
 // looking at the target looks roughly along +y (see frontalView()).
@@ -31,7 +31,7 @@ std::string toString(Foliage foliage);
 Topology parseTopology(const std::string& name);
 Foliage parseFoliage(const std::string& name);
 
-/// The six fruitlet colours of DESIGN.md section 3 (8-bit RGB).
+/// The six fruitlet colours (docs/design.md#segmentation), 8-bit RGB.
 struct PaletteColor {
   const char* name;
   std::array<unsigned char, 3> rgb;

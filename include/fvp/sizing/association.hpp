@@ -1,6 +1,6 @@
 #pragma once
-// Association of detections across frames (DESIGN.md section 3 "HCS
-// association"): nodes are registered centroids, an edge joins two nodes of
+// Association of detections across frames (docs/design.md#association):
+// nodes are registered centroids, an edge joins two nodes of
 // different frames closer than tau, and each highly connected subgraph is one
 // fruitlet.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Ellipse fitting and per-view sizing (DESIGN.md section 3 "Sizing"):
+// Ellipse fitting and per-view sizing (docs/design.md#ellipse-sizing):
 // cv::fitEllipse on the convex hull of a detection's mask pixels (the
 // authors' code), then
 // size = baseline * minor_axis_px / d, d a disparity statistic of the mask,

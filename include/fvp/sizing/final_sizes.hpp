@@ -1,5 +1,5 @@
 #pragma once
-// A fruitlet's size from its associated views (DESIGN.md section 3 "Sizing").
+// A fruitlet's size from its associated views (docs/design.md#ellipse-sizing).
 
 #include <Eigen/Core>
 #include <fvp/io/tables.hpp>

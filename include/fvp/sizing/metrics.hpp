@@ -1,5 +1,5 @@
 #pragma once
-// Sizing metrics against ground truth (DESIGN.md section 3 "Metrics"): sized
+// Sizing metrics against ground truth (docs/design.md#metrics): sized
 // fruitlets are matched one-to-one to true ones by a minimum-total-distance
 // assignment restricted to pairs closer than a gate; MP is the % of true
 // fruitlets matched, MAE and MAPE the mean absolute and absolute-percentage

@@ -1,5 +1,5 @@
 #pragma once
-// The sizing stage on a capture folder (DESIGN.md section 1, stage 2):
+// The sizing stage on a capture folder (docs/design.md#stages-and-data-flow, stage 2):
 // centroids -> registration -> association -> ellipses and sizes -> metrics.
 // Each step reads the tables of the step before from the workspace and writes
 // its own; the `ensure*` functions run a missing earlier step first.

@@ -1,6 +1,6 @@
 #pragma once
-// Robust global registration of per-frame fruitlet centroids (DESIGN.md
-// section 3 "Global registration", the paper's eq. 3). Each frame i gets one
+// Robust global registration of per-frame fruitlet centroids
+// (docs/design.md#registration, the paper's eq. 4). Each frame i gets one
 // translation offset t_i in its camera frame, so a centroid c (world) becomes
 // c + R_i t_i, with R_i the camera-to-world rotation. The offsets minimise
 //
@@ -14,10 +14,10 @@
 // offset component is bounded to [-bound, bound] relative to it. Solved with
 // Ceres's bounded trust-region minimiser, then refined from that solution at
 // a narrower scale, which drops the pull of spurious centroids near a
-// fruitlet (DESIGN.md has the single 7 mm stage). The narrow scale follows
+// fruitlet (the paper has a single stage; docs/design.md#two-stage-registration-from-the-mean-frame). The narrow scale follows
 // the data (refinementScale): 2 mm for centroids that agree to a fraction of
 // a millimetre, wider for noisier ones. The offsets are then reported from
-// the mean frame (meanFrameOffsets), not the fixed one (DESIGN.md).
+// the mean frame (meanFrameOffsets), not the fixed one.
 
 #include <Eigen/Core>
 #include <optional>
