@@ -24,7 +24,7 @@ py::list fruitletDicts(const Scene& scene) {
     py::dict d;
     d["id"] = f.id;
     d["cluster"] = f.cluster;
-    d["color"] = sim::palette()[static_cast<std::size_t>(f.color)].name;
+    d["color"] = fruitletPalette()[static_cast<std::size_t>(f.color)].name;
     d["center"] = f.center;
     d["radii"] = f.radii;
     d["axes"] = f.axes();

@@ -46,14 +46,6 @@ Settings settings(const fvp::cli::Args& args) {
   return s;
 }
 
-fvp::LabeledCloud toLabeledCloud(fvp::FrameCloud&& cloud) {
-  fvp::LabeledCloud out;
-  out.points = std::move(cloud.points);
-  out.roi = std::move(cloud.roi);
-  out.origin = cloud.origin;
-  return out;
-}
-
 void process(const fs::path& root, const Settings& s) {
   const fvp::CaptureFolder capture = fvp::CaptureFolder::open(root);
   const fvp::AttentionRegion region =
@@ -64,7 +56,7 @@ void process(const fs::path& root, const Settings& s) {
   fvp::DualMap map(region, s.map);
   std::size_t points = 0, roi_points = 0;
   for (const fvp::FrameId id : frames) {
-    fvp::LabeledCloud cloud = toLabeledCloud(fvp::cloudFromFrame(capture, id, s.cloud));
+    const fvp::LabeledCloud cloud = fvp::cloudFromFrame(capture, id, s.cloud);
     points += cloud.points.size();
     for (const auto label : cloud.roi) roi_points += label != 0;
     map.insert(cloud);

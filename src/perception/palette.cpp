@@ -33,12 +33,12 @@ double hsvDistance(const Hsv& a, const Hsv& b, double value_weight) {
 }
 
 const std::array<PaletteColor, 6>& fruitletPalette() {
-  static const std::array<PaletteColor, 6> palette{{{"purple", 255, 100, 255},
-                                                    {"blue", 40, 40, 255},
-                                                    {"orange", 255, 140, 67},
-                                                    {"red", 253, 39, 39},
-                                                    {"yellow", 255, 255, 41},
-                                                    {"teal", 42, 254, 255}}};
+  static const std::array<PaletteColor, 6> palette{{{"purple", {255, 100, 255}},
+                                                    {"blue", {40, 40, 255}},
+                                                    {"orange", {255, 140, 67}},
+                                                    {"red", {253, 39, 39}},
+                                                    {"yellow", {255, 255, 41}},
+                                                    {"teal", {42, 254, 255}}}};
   return palette;
 }
 

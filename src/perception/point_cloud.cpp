@@ -6,14 +6,14 @@
 
 namespace fvp {
 
-FrameCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
+LabeledCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
                           const StereoCamera& camera, const CloudOptions& options) {
   if (disparity.type() != CV_32FC1) throw Error("disparity must be CV_32FC1");
   if (!mask.empty() && (mask.type() != CV_16UC1 || mask.size() != disparity.size()))
     throw Error("mask must be CV_16UC1 of the disparity's size");
   if (options.stride < 1) throw Error("cloud stride must be at least 1");
 
-  FrameCloud cloud;
+  LabeledCloud cloud;
   cloud.origin = camera_pose.translation();
   const double focal_baseline = camera.fx() * camera.baseline();
   const double max_range_sq = options.max_range * options.max_range;
@@ -39,7 +39,7 @@ FrameCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const P
   return cloud;
 }
 
-FrameCloud cloudFromFrame(const CaptureFolder& capture, int id, const CloudOptions& options) {
+LabeledCloud cloudFromFrame(const CaptureFolder& capture, int id, const CloudOptions& options) {
   const cv::Mat mask = capture.has(Stream::Mask, id) ? capture.mask(id) : cv::Mat();
   return cloudFromFrame(capture.disparity(id), mask, capture.pose(id), capture.camera(), options);
 }

@@ -162,7 +162,7 @@ cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold, double value_w
   const auto& palette = fruitletPalette();
   std::array<Hsv, 6> reference;
   for (std::size_t i = 0; i < palette.size(); ++i)
-    reference[i] = rgbToHsv(palette[i].r, palette[i].g, palette[i].b);
+    reference[i] = rgbToHsv(palette[i].rgb[0], palette[i].rgb[1], palette[i].rgb[2]);
   cv::Mat colors(bgr.size(), CV_8UC1, cv::Scalar(kNoColor));
   for (int v = 0; v < bgr.rows; ++v) {
     const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(v);

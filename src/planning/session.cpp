@@ -138,11 +138,11 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
   cloud_options.stride = std::max(1, config.cloud_stride);
   cloud_options.max_range = config.planner.map.rangeLimit();
   const Stopwatch cloud_time;
-  const FrameCloud cloud =
+  const LabeledCloud cloud =
       cloudFromFrame(frame.disparity, frame.mask, frame.pose, config.camera, cloud_options);
   record.perception_wall_s += cloud_time.seconds();
   const CpuStopwatch update;
-  map->insert(LabeledCloud{cloud.points, cloud.roi, cloud.origin});
+  map->insert(cloud);
   refreshEnvironment();
   last_map_update_s = budget.cost(Phase::MapUpdate, update.seconds());
   record.map_update_s = budget.charge(Phase::MapUpdate, update.seconds());

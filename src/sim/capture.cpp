@@ -28,7 +28,7 @@ YAML::Node instanceLegend(const Scene& scene) {
     entry["instance"] = f.id + 1;
     entry["fruitlet"] = f.id;
     entry["cluster"] = f.cluster;
-    entry["color"] = palette()[f.color].name;
+    entry["color"] = fruitletPalette()[f.color].name;
     entry["diameter_mm"] = f.diameterMm();
     entry["target"] = f.cluster == scene.target_cluster;
     legend["instances"].push_back(entry);
@@ -137,7 +137,7 @@ cv::Mat drawPreview(const cv::Mat& left, const Scene& scene, const StereoCamera&
     cv::convexHull(points, hull);
     std::vector<cv::Point> polygon(hull.begin(), hull.end());
     const bool target = f.cluster == scene.target_cluster;
-    cv::polylines(out, polygon, true, bgr(palette()[f.color]), target ? 2 : 1, cv::LINE_AA);
+    cv::polylines(out, polygon, true, bgr(fruitletPalette()[f.color]), target ? 2 : 1, cv::LINE_AA);
     if (target) {
       cv::Point2f c;
       pixel(f.center + offset, c);

@@ -195,7 +195,7 @@ Sample Renderer::Impl::shadeHit(const Hit& hit, const Vector3d& origin, const Ve
     }
     case PartKind::Fruitlet: {
       const Fruitlet& f = scene.fruitlets[info.objects[hit.primitive]];
-      const auto& rgb = palette()[f.color].rgb;
+      const auto& rgb = fruitletPalette()[f.color].rgb;
       // Segmentation assigns pixels to the nearest palette colour in HSV
       // within 0.15 (docs/design.md#segmentation). Every palette colour has V = 1, so
       // scaling the colour uniformly keeps hue and saturation exactly and

@@ -40,25 +40,6 @@ Foliage parseFoliage(const std::string& name) {
   throw Error("unknown foliage '" + name + "' (low, medium, high)");
 }
 
-const std::array<PaletteColor, 6>& palette() {
-  // docs/design.md#segmentation, from the authors' code.
-  static const std::array<PaletteColor, 6> colors = {{
-      {"purple", {255, 100, 255}},
-      {"blue", {40, 40, 255}},
-      {"orange", {255, 140, 67}},
-      {"red", {253, 39, 39}},
-      {"yellow", {255, 255, 41}},
-      {"teal", {42, 254, 255}},
-  }};
-  return colors;
-}
-
-int paletteIndex(const std::string& name) {
-  for (std::size_t i = 0; i < palette().size(); ++i)
-    if (name == palette()[i].name) return static_cast<int>(i);
-  throw Error("unknown fruitlet colour '" + name + "'");
-}
-
 Eigen::Vector3d Cluster::center(const std::vector<Fruitlet>& all) const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int id : fruitlets) sum += all.at(id).center;
@@ -73,7 +54,7 @@ GroundTruth groundTruth(const Scene& scene) {
     t.id = f.id;
     t.center = f.center;
     t.diameter_mm = f.diameterMm();
-    t.color = palette()[f.color].name;
+    t.color = fruitletPalette()[f.color].name;
     truth.fruitlets.push_back(t);
   }
   TagTruth tag;

@@ -142,7 +142,7 @@ std::string sceneToYaml(const Scene& scene) {
   out << "fruitlets:\n";
   for (const Fruitlet& f : scene.fruitlets) {
     out << "  - {id: " << f.id << ", cluster: " << f.cluster
-        << ", color: " << palette()[f.color].name << ", diameter_mm: " << num(f.diameterMm())
+        << ", color: " << fruitletPalette()[f.color].name << ", diameter_mm: " << num(f.diameterMm())
         << ", center: " << vec(f.center) << ", quaternion: " << quat(f.orientation)
         << ", radii: " << list({f.radii.x(), f.radii.y(), f.radii.z()}) << "}\n";
   }
@@ -195,7 +195,9 @@ Scene readScene(const fs::path& file) {
       Fruitlet fruitlet;
       fruitlet.id = required<int>(f, "id", file);
       fruitlet.cluster = required<int>(f, "cluster", file);
-      fruitlet.color = paletteIndex(required<std::string>(f, "color", file));
+      const std::string color = required<std::string>(f, "color", file);
+      fruitlet.color = paletteIndex(color);
+      if (fruitlet.color < 0) throw Error(file, "unknown fruitlet colour '" + color + "'");
       fruitlet.center = requireVector3(f, "center", file);
       fruitlet.orientation = quaternionFrom(requireKey(f, "quaternion", file), file);
       const YAML::Node r = numberList(requireKey(f, "radii", file), 3, "radii", file);

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/rng.hpp>
-#include <fvp/map/labeled_cloud.hpp>
+#include <fvp/core/labeled_cloud.hpp>
 
 namespace fvp::test {
 

@@ -32,7 +32,7 @@ TEST(Palette, ClassifiesPaletteColoursAndRejectsOthers) {
   const auto& palette = fruitletPalette();
   cv::Mat image(1, 10, CV_8UC3);
   for (int i = 0; i < 6; ++i)
-    image.at<cv::Vec3b>(0, i) = cv::Vec3b(palette[i].b, palette[i].g, palette[i].r);
+    image.at<cv::Vec3b>(0, i) = cv::Vec3b(palette[i].rgb[2], palette[i].rgb[1], palette[i].rgb[0]);
   image.at<cv::Vec3b>(0, 6) = cv::Vec3b(40, 140, 60);    // leaf green (BGR)
   image.at<cv::Vec3b>(0, 7) = cv::Vec3b(255, 255, 255);  // white
   image.at<cv::Vec3b>(0, 8) = cv::Vec3b(40, 70, 100);    // bark brown

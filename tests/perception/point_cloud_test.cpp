@@ -26,7 +26,7 @@ TEST(PointCloud, PlaneInWorldFrameWithRoiLabels) {
   const Pose pose = somePose();
   CloudOptions options;
   options.max_range = 10;
-  const FrameCloud cloud = cloudFromFrame(disparity, mask, pose, camera, options);
+  const LabeledCloud cloud = cloudFromFrame(disparity, mask, pose, camera, options);
   EXPECT_EQ(cloud.points.size(), static_cast<std::size_t>(camera.width() * camera.height() - 100));
   ASSERT_EQ(cloud.roi.size(), cloud.points.size());
   EXPECT_TRUE(cloud.origin.isApprox(pose.translation()));
@@ -44,7 +44,7 @@ TEST(PointCloud, PlaneInWorldFrameWithRoiLabels) {
   EXPECT_EQ(roi, 200);
 
   options.stride = 2;
-  const FrameCloud sparse = cloudFromFrame(disparity, cv::Mat(), pose, camera, options);
+  const LabeledCloud sparse = cloudFromFrame(disparity, cv::Mat(), pose, camera, options);
   EXPECT_EQ(sparse.points.size(), static_cast<std::size_t>(160 * 120 - 25));
   for (auto r : sparse.roi) EXPECT_EQ(r, 0);
 }
@@ -56,7 +56,7 @@ TEST(PointCloud, DropsFarPointsAndDepthEdges) {
   // Right half at 0.5 m (within range), bottom rows at 0.8 m (beyond 0.6 m).
   disparity.colRange(160, 320).setTo(camera.disparityFromDepth(0.5));
   disparity.rowRange(200, 240).setTo(camera.disparityFromDepth(0.8));
-  const FrameCloud cloud = cloudFromFrame(disparity, cv::Mat(), Pose::Identity(), camera);
+  const LabeledCloud cloud = cloudFromFrame(disparity, cv::Mat(), Pose::Identity(), camera);
   // Kept: rows 0..198 (row 199 borders the 0.8 m rows), minus columns 159 and 160
   // on the 0.3/0.5 m step; everything in them is within 0.6 m of the camera
   // except far image corners, which the range test removes.

@@ -224,14 +224,14 @@ TEST(SimRender, FruitletPixelsStayWithinTheSegmentationThresholdOfTheirColour) {
         const int id = frame.instances.at<std::uint16_t>(v, u);
         if (!id) continue;
         ++pixels;
-        const auto& rgb = palette()[scene.fruitlets[id - 1].color].rgb;
+        const auto& rgb = fruitletPalette()[scene.fruitlets[id - 1].color].rgb;
         const cv::Vec3b p = frame.left.at<cv::Vec3b>(v, u);
         const Vector3d seen = hsv(p[2] / 255.0, p[1] / 255.0, p[0] / 255.0);
         const Vector3d truth = hsv(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
         ASSERT_LT(hsvDistance(seen, truth), 0.15)
-            << "colour " << palette()[scene.fruitlets[id - 1].color].name;
+            << "colour " << fruitletPalette()[scene.fruitlets[id - 1].color].name;
         double nearest_other = 1e9;
-        for (const auto& other : palette())
+        for (const auto& other : fruitletPalette())
           if (&other.rgb != &rgb)
             nearest_other = std::min(
                 nearest_other, hsvDistance(seen, hsv(other.rgb[0] / 255.0, other.rgb[1] / 255.0,

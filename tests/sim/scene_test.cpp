@@ -26,9 +26,9 @@ TEST(SimScene, NamesRoundTripAndUnknownNamesAreErrors) {
   for (Foliage f : kFoliages) EXPECT_EQ(parseFoliage(toString(f)), f);
   EXPECT_THROW(parseTopology("palmette"), Error);
   EXPECT_THROW(parseFoliage("none"), Error);
-  EXPECT_EQ(palette().size(), 6u);
+  EXPECT_EQ(fruitletPalette().size(), 6u);
   EXPECT_EQ(paletteIndex("teal"), 5);
-  EXPECT_EQ(palette()[2].rgb, (std::array<unsigned char, 3>{255, 140, 67}));
+  EXPECT_EQ(fruitletPalette()[2].rgb, (std::array<unsigned char, 3>{255, 140, 67}));
 }
 
 // The scene requirements, checked on every topology x foliage.
@@ -182,7 +182,7 @@ TEST(SimScene, GroundTruthIsTheTargetClusterAndTag) {
     EXPECT_EQ(truth.fruitlets[i].id, f.id);
     EXPECT_EQ(truth.fruitlets[i].center, f.center);
     EXPECT_DOUBLE_EQ(truth.fruitlets[i].diameter_mm, 2000 * std::min(f.radii.x(), f.radii.y()));
-    EXPECT_EQ(truth.fruitlets[i].color, palette()[f.color].name);
+    EXPECT_EQ(truth.fruitlets[i].color, fruitletPalette()[f.color].name);
   }
   ASSERT_TRUE(truth.tag.has_value());
   EXPECT_TRUE(truth.tag->pose.isApprox(scene.tag.pose));

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <fvp/core/attention_region.hpp>
-#include <fvp/map/labeled_cloud.hpp>
+#include <fvp/core/labeled_cloud.hpp>
 #include <fvp/map/roi_octree.hpp>
 #include <fvp/map/voxel_state.hpp>
 #include <limits>

@@ -23,9 +23,11 @@ Hsv rgbToHsv(int r, int g, int b);
 /// v = 1). A weight below 1 tolerates shading, which changes value most.
 double hsvDistance(const Hsv& a, const Hsv& b, double value_weight = 1.0);
 
+/// A fruitlet colour of the palette (docs/design.md#segmentation, from the
+/// authors' code), 8-bit RGB: what the simulator paints and segmentation seeks.
 struct PaletteColor {
   const char* name;
-  int r, g, b;
+  std::array<unsigned char, 3> rgb;
 };
 
 /// purple, blue, orange, red, yellow, teal: the order in which instances are

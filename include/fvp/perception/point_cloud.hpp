@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <fvp/core/labeled_cloud.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>
@@ -28,20 +29,15 @@ struct CloudOptions {
   double discontinuity_rel = 0.02;
 };
 
-struct FrameCloud {
-  std::vector<Eigen::Vector3d> points;  // world frame, metres
-  std::vector<std::uint8_t> roi;        // 1 where the pixel is in a mask, else 0; one per point
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // camera centre, world frame
-};
-
-/// `disparity` is CV_32FC1 (invalid = 0 or NaN); `mask` is CV_16UC1 instance
+/// A frame's points with roi 1 where the pixel is in a mask, and the camera
+/// centre as origin. `disparity` is CV_32FC1 (invalid = 0 or NaN); `mask` is CV_16UC1 instance
 /// labels of the same size, or empty (then no point is ROI); `camera_pose` is
 /// left optical frame to world. Throws fvp::Error when sizes disagree.
-FrameCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
+LabeledCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
                           const StereoCamera& camera, const CloudOptions& options = {});
 
 /// The same for frame `id` of a capture folder: its disparity, pose and (when
 /// present) mask.
-FrameCloud cloudFromFrame(const CaptureFolder& capture, int id, const CloudOptions& options = {});
+LabeledCloud cloudFromFrame(const CaptureFolder& capture, int id, const CloudOptions& options = {});
 
 }  // namespace fvp

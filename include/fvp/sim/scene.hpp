@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fvp/core/pose.hpp>
 #include <fvp/io/ground_truth_io.hpp>
+#include <fvp/perception/palette.hpp>
 #include <string>
 #include <vector>
 
@@ -31,14 +32,8 @@ std::string toString(Foliage foliage);
 Topology parseTopology(const std::string& name);
 Foliage parseFoliage(const std::string& name);
 
-/// The six fruitlet colours (docs/design.md#segmentation), 8-bit RGB.
-struct PaletteColor {
-  const char* name;
-  std::array<unsigned char, 3> rgb;
-};
-const std::array<PaletteColor, 6>& palette();
-/// Index of a palette colour by name; fvp::Error if unknown.
-int paletteIndex(const std::string& name);
+// The fruitlet colours are perception's palette (fvp/perception/palette.hpp):
+// one definition for what is painted and what is sought.
 
 /// Wind group of a part: kStatic = moves never, k >= 0 = moves rigidly with cluster k.
 constexpr int kStatic = -1;
@@ -71,7 +66,7 @@ struct Leaf {
 struct Fruitlet {
   int id = 0;
   int cluster = 0;
-  int color = 0;  // index into palette()
+  int color = 0;  // index into fruitletPalette()
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d radii = Eigen::Vector3d::Constant(0.005);

@@ -1,6 +1,6 @@
 #pragma once
-// One scan as the map integrates it: world-frame points, a per-point ROI
-// label and the sensor origin the rays start from.
+// One scan as perception lifts it and the map integrates it: world-frame
+// points, a per-point ROI label and the sensor origin the rays start from.
 
 #include <Eigen/Core>
 #include <cstdint>
