@@ -4,9 +4,6 @@
 #include <type_traits>
 #include <utility>
 
-#include "key_walk.hpp"
-#include "sphere_interval.hpp"
-
 namespace fvp {
 
 const char* mapModeName(MapMode mode) {
@@ -65,111 +62,232 @@ VoxelState stateAt(const Tree& tree, const octomap::OcTreeKey& key) {
 
 }  // namespace
 
+namespace {
+
+/// The model as the OctoMap trees hold it (floats of logodds()).
+OccupancyModel occupancyModel(const MapConfig& config) {
+  OccupancyModel m;
+  m.hit = octomap::logodds(config.prob_hit);
+  m.miss = octomap::logodds(config.prob_miss);
+  m.clamp_min = octomap::logodds(config.clamp_min);
+  m.clamp_max = octomap::logodds(config.clamp_max);
+  m.roi_hit = octomap::logodds(config.roi_prob_hit);
+  m.roi_miss = octomap::logodds(config.roi_prob_miss);
+  return m;
+}
+
+double singleResolution(const MapConfig& config) {
+  return config.mode == MapMode::SingleCoarse ? config.coarse_resolution : config.fine_resolution;
+}
+
+/// Calls f(key) for every leaf-resolution key under a (possibly pruned) leaf.
+template <class Iterator, class F>
+void forEachLeafKey(const Iterator& it, unsigned tree_depth, F&& f) {
+  const octomap::OcTreeKey base = it.getIndexKey();
+  const unsigned span = 1u << (tree_depth - it.getDepth());
+  for (unsigned dx = 0; dx < span; ++dx)
+    for (unsigned dy = 0; dy < span; ++dy)
+      for (unsigned dz = 0; dz < span; ++dz)
+        f(octomap::OcTreeKey(static_cast<octomap::key_type>(base[0] + dx),
+                             static_cast<octomap::key_type>(base[1] + dy),
+                             static_cast<octomap::key_type>(base[2] + dz)));
+}
+
+}  // namespace
+
 DualMap::DualMap(const AttentionRegion& attention, const MapConfig& config)
-    : attention_(attention), config_(config) {
+    : attention_(attention),
+      config_(config),
+      fine_grid_(config.mode == MapMode::Dual ? config.fine_resolution : singleResolution(config)),
+      coarse_grid_(config.coarse_resolution) {
   checkConfig(config_, attention_);
-  const double single_resolution =
-      config_.mode == MapMode::SingleCoarse ? config_.coarse_resolution : config_.fine_resolution;
-  fine_ = std::make_unique<RoiOcTree>(single_resolution);
-  applySensorModel(*fine_, config_);
-  fine_->setRoiProbHit(config_.roi_prob_hit);
-  fine_->setRoiProbMiss(config_.roi_prob_miss);
-  if (config_.mode == MapMode::Dual) {
-    coarse_ = std::make_unique<octomap::OcTree>(config_.coarse_resolution);
-    applySensorModel(*coarse_, config_);
+  model_ = occupancyModel(config_);
+  if (!dual()) {
+    fine_ = std::make_unique<RoiOcTree>(singleResolution(config_));
+    applySensorModel(*fine_, config_);
+    fine_->setRoiProbHit(config_.roi_prob_hit);
+    fine_->setRoiProbMiss(config_.roi_prob_miss);
+    return;
   }
+  // The fine box: every fine voxel whose cube touches the sphere, and one
+  // voxel of margin for walks that end a rounding error past it.
+  const Eigen::Vector3d lo = attention_.center.array() - attention_.radius;
+  const Eigen::Vector3d hi = attention_.center.array() + attention_.radius;
+  octomap::OcTreeKey key_lo, key_hi;
+  if (!fine_grid_.coordToKeyChecked(lo.x(), lo.y(), lo.z(), key_lo) ||
+      !fine_grid_.coordToKeyChecked(hi.x(), hi.y(), hi.z(), key_hi)) {
+    throw Error("map: the Attention Region lies outside the map bounds");
+  }
+  for (int i = 0; i < 3; ++i) {
+    key_lo[i] = static_cast<octomap::key_type>(key_lo[i] - 1);
+    key_hi[i] = static_cast<octomap::key_type>(key_hi[i] + 1);
+  }
+  fine_dense_ = DenseBox(fine_grid_, key_lo, key_hi,
+                         [&](const Eigen::Vector3d& c) { return fineStaticBits(c); });
+  trees_current_ = false;
 }
 
 DualMap::~DualMap() = default;
 DualMap::DualMap(DualMap&&) noexcept = default;
 DualMap& DualMap::operator=(DualMap&&) noexcept = default;
 
+std::uint8_t DualMap::fineStaticBits(const Eigen::Vector3d& c) const {
+  std::uint8_t bits = attentionBits(c);
+  if (detail::cubeTouchesBall(c, 0.5 * fine_grid_.getResolution(), attention_.center,
+                              attention_.radius)) {
+    bits |= voxel_bits::kOwned;
+  }
+  return bits;
+}
+
+std::uint8_t DualMap::coarseStaticBits(const Eigen::Vector3d& c) const {
+  std::uint8_t bits = attentionBits(c);
+  if (detail::cubeLeavesBall(c, 0.5 * coarse_grid_.getResolution(), attention_.center,
+                             attention_.radius)) {
+    bits |= voxel_bits::kOwned;
+  }
+  return bits;
+}
+
 void DualMap::setTrees(std::unique_ptr<octomap::OcTree> coarse, std::unique_ptr<RoiOcTree> fine) {
-  const bool dual = config_.mode == MapMode::Dual;
-  if (!fine || dual != static_cast<bool>(coarse)) {
+  if (!fine || dual() != static_cast<bool>(coarse)) {
     throw Error(std::string("map: the trees do not match map mode ") + mapModeName(config_.mode));
   }
-  const double fine_resolution =
-      config_.mode == MapMode::SingleCoarse ? config_.coarse_resolution : config_.fine_resolution;
+  const double fine_resolution = dual() ? config_.fine_resolution : singleResolution(config_);
   if (std::abs(fine->getResolution() - fine_resolution) > 1e-9 ||
-      (dual && std::abs(coarse->getResolution() - config_.coarse_resolution) > 1e-9)) {
+      (dual() && std::abs(coarse->getResolution() - config_.coarse_resolution) > 1e-9)) {
     throw Error("map: tree resolutions do not match the map config");
   }
+  if (!dual()) {
+    fine_ = std::move(fine);
+    return;
+  }
+  DualMap empty(attention_, config_);
+  fine_dense_ = std::move(empty.fine_dense_);
+  coarse_dense_ = VoxelBlocks();
+  const unsigned depth = fine->getTreeDepth();
+  for (auto it = fine->begin_leafs(), end = fine->end_leafs(); it != end; ++it) {
+    forEachLeafKey(it, depth, [&](const octomap::OcTreeKey& key) {
+      const std::ptrdiff_t i = fine_dense_.index(key);
+      if (i != DenseBox::kOutside) {
+        fine_dense_.set(static_cast<std::size_t>(i), it->getLogOdds(), it->getRoiLogOdds());
+      }
+    });
+  }
+  VoxelBlocks::Cursor cursor;
+  const auto static_bits = [&](const Eigen::Vector3d& c) { return coarseStaticBits(c); };
+  for (auto it = coarse->begin_leafs(), end = coarse->end_leafs(); it != end; ++it) {
+    forEachLeafKey(it, coarse->getTreeDepth(), [&](const octomap::OcTreeKey& key) {
+      coarse_dense_.set(coarse_dense_.touch(key, cursor, coarse_grid_, static_bits),
+                        it->getLogOdds(), 0.0f);
+    });
+  }
+  invalidateTrees();
+}
+
+void DualMap::buildTrees() const {
+  if (trees_current_) return;
+  auto coarse = std::make_unique<octomap::OcTree>(config_.coarse_resolution);
+  applySensorModel(*coarse, config_);
+  coarse_dense_.forEachKey([&](const octomap::OcTreeKey& key, std::size_t i) {
+    if (coarse_dense_.observed(i)) coarse->setNodeValue(key, coarse_dense_.logOdds(i), true);
+  });
+  coarse->updateInnerOccupancy();
+  coarse->prune();
+  auto fine = std::make_unique<RoiOcTree>(config_.fine_resolution);
+  applySensorModel(*fine, config_);
+  fine->setRoiProbHit(config_.roi_prob_hit);
+  fine->setRoiProbMiss(config_.roi_prob_miss);
+  fine_dense_.forEachKey([&](const octomap::OcTreeKey& key, std::size_t i) {
+    if (!fine_dense_.observed(i)) return;
+    fine->setNodeValue(key, fine_dense_.logOdds(i), true)->setRoiLogOdds(fine_dense_.roiLogOdds(i));
+  });
+  fine->updateInnerOccupancy();
+  fine->prune();
   coarse_ = std::move(coarse);
   fine_ = std::move(fine);
+  trees_current_ = true;
+}
+
+const octomap::OcTree* DualMap::coarseTree() const {
+  if (!dual()) return nullptr;
+  buildTrees();
+  return coarse_.get();
+}
+
+const RoiOcTree& DualMap::roiTree() const {
+  buildTrees();
+  return *fine_;
 }
 
 bool DualMap::fineAnswers(const Eigen::Vector3d& point) const {
-  return !coarse_ || attention_.contains(point);
+  return !dual() || attention_.contains(point);
 }
 
 VoxelState DualMap::state(const Eigen::Vector3d& p) const {
   octomap::OcTreeKey key;
-  if (fineAnswers(p)) {
+  if (!dual()) {
     if (!fine_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return VoxelState::Unknown;
     return stateAt(*fine_, key);
   }
-  if (!coarse_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return VoxelState::Unknown;
-  return stateAt(*coarse_, key);
+  if (fineAnswers(p)) {
+    if (!fine_grid_.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return VoxelState::Unknown;
+    return roiMapState(key);
+  }
+  if (!coarse_grid_.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return VoxelState::Unknown;
+  VoxelBlocks::Cursor cursor;
+  const std::ptrdiff_t i = coarse_dense_.find(key, cursor);
+  return i == VoxelBlocks::kAbsent
+             ? VoxelState::Unknown
+             : voxel_bits::state(coarse_dense_.bits(static_cast<std::size_t>(i)));
+}
+
+VoxelState DualMap::roiMapState(const octomap::OcTreeKey& key) const {
+  if (!dual()) return stateAt(*fine_, key);
+  const std::ptrdiff_t i = fine_dense_.index(key);
+  return i == DenseBox::kOutside ? VoxelState::Unknown
+                                 : voxel_bits::state(fine_dense_.bits(static_cast<std::size_t>(i)));
 }
 
 bool DualMap::isRoi(const Eigen::Vector3d& p) const {
   octomap::OcTreeKey key;
-  if (!fineAnswers(p) || !fine_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return false;
-  return fine_->isRoi(key);
+  if (!fineAnswers(p) || !fine_grid_.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return false;
+  if (!dual()) return fine_->isRoi(key);
+  const std::ptrdiff_t i = fine_dense_.index(key);
+  return i != DenseBox::kOutside &&
+         (fine_dense_.bits(static_cast<std::size_t>(i)) & voxel_bits::kRoi) != 0;
 }
 
 double DualMap::resolutionAt(const Eigen::Vector3d& p) const {
-  return fineAnswers(p) ? fine_->getResolution() : coarse_->getResolution();
+  return fineAnswers(p) ? fine_grid_.getResolution() : coarse_grid_.getResolution();
 }
 
 void DualMap::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                       double max_length, const std::function<bool(const RayVoxel&)>& visit) const {
-  const double norm = direction.norm();
-  if (!(norm > 0) || !(max_length > 0) || !origin.allFinite()) return;
-  const detail::WalkRay ray = detail::makeRay(origin, direction / norm, max_length);
-
-  const auto walk = [&](const auto& tree, bool fine, double ta, double tb) {
-    const double size = tree.getResolution();
-    return detail::walkKeys(
-        tree, ray, detail::WalkEnd::Interval, ta, tb,
-        [&](const octomap::OcTreeKey& key, double t_enter) {
-          RayVoxel voxel;
-          voxel.center = Eigen::Vector3d(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
-                                         tree.keyToCoord(key[2]));
-          voxel.size = size;
-          voxel.t_enter = t_enter;
-          voxel.fine = fine;
-          voxel.in_attention = attention_.contains(voxel.center);
-          const auto* node = tree.search(key);
-          if (node != nullptr) {
-            voxel.state = classifyLogOdds(node->getLogOdds());
-            if constexpr (std::is_same_v<std::decay_t<decltype(tree)>, RoiOcTree>) {
-              voxel.roi = node->isRoi();
-            }
-          }
-          return visit(voxel);
-        });
-  };
-
-  if (!coarse_) {
-    walk(*fine_, true, 0.0, max_length);
-    return;
-  }
-  const auto inside = detail::lineSphereInterval(ray.originVector(), ray.directionVector(),
-                                                 attention_.center, attention_.radius);
-  if (!inside || inside->second <= 0 || inside->first >= max_length) {
-    walk(*coarse_, false, 0.0, max_length);
-    return;
-  }
-  const double t0 = std::max(0.0, inside->first);
-  const double t1 = std::min(max_length, inside->second);
-  if (t0 > 0 && !walk(*coarse_, false, 0.0, t0)) return;
-  if (!walk(*fine_, true, t0, t1)) return;
-  if (t1 < max_length) walk(*coarse_, false, t1, max_length);
+  walkRay(origin, direction, max_length, [&](const RayStep& step) {
+    const detail::KeyGrid& grid = step.fine ? fine_grid_ : coarse_grid_;
+    RayVoxel voxel;
+    voxel.center = grid.keyCenter(step.key);
+    voxel.size = grid.getResolution();
+    voxel.t_enter = step.t_enter;
+    voxel.state = step.state();
+    voxel.in_attention = step.inAttention();
+    voxel.roi = step.roi();
+    voxel.fine = step.fine;
+    return visit(voxel);
+  });
 }
 
 double DualMap::unknownVolumeInAttention() const {
+  const double res = fine_grid_.getResolution();
+  std::size_t unknown = 0;
+  if (dual()) {
+    fine_dense_.forEachKey([&](const octomap::OcTreeKey&, std::size_t i) {
+      const std::uint8_t b = fine_dense_.bits(i);
+      unknown += (b & voxel_bits::kInAttention) != 0 && (b & voxel_bits::kObserved) == 0;
+    });
+    return static_cast<double>(unknown) * res * res * res;
+  }
   const RoiOcTree& tree = *fine_;
   const Eigen::Vector3d lo = attention_.center.array() - attention_.radius;
   const Eigen::Vector3d hi = attention_.center.array() + attention_.radius;
@@ -178,19 +296,17 @@ double DualMap::unknownVolumeInAttention() const {
       !tree.coordToKeyChecked(hi.x(), hi.y(), hi.z(), key_hi)) {
     throw Error("map: the Attention Region lies outside the map bounds");
   }
-  std::size_t unknown = 0;
   octomap::OcTreeKey key;
   for (unsigned x = key_lo[0]; x <= key_hi[0]; ++x) {
     for (unsigned y = key_lo[1]; y <= key_hi[1]; ++y) {
       for (unsigned z = key_lo[2]; z <= key_hi[2]; ++z) {
         key = octomap::OcTreeKey(x, y, z);
-        const Eigen::Vector3d center(tree.keyToCoord(key[0]), tree.keyToCoord(key[1]),
-                                     tree.keyToCoord(key[2]));
-        if (attention_.contains(center) && tree.search(key) == nullptr) ++unknown;
+        if (attention_.contains(fine_grid_.keyCenter(key)) && tree.search(key) == nullptr) {
+          ++unknown;
+        }
       }
     }
   }
-  const double res = tree.getResolution();
   return static_cast<double>(unknown) * res * res * res;
 }
 

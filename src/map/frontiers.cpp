@@ -13,51 +13,34 @@ using Key = std::array<int, 3>;
 constexpr int kNeighbours[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                    {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
-Eigen::Vector3d centerOf(const RoiOcTree& tree, const Key& k) {
-  return {tree.keyToCoord(static_cast<octomap::key_type>(k[0])),
-          tree.keyToCoord(static_cast<octomap::key_type>(k[1])),
-          tree.keyToCoord(static_cast<octomap::key_type>(k[2]))};
+/// The key arithmetic of the ROI map (the resolution inside the sphere).
+detail::KeyGrid roiGrid(const DualMap& map) {
+  return detail::KeyGrid(map.resolutionAt(map.attention().center));
+}
+
+Eigen::Vector3d centerOf(const detail::KeyGrid& grid, const Key& k) {
+  return {grid.keyToCoord(static_cast<octomap::key_type>(k[0])),
+          grid.keyToCoord(static_cast<octomap::key_type>(k[1])),
+          grid.keyToCoord(static_cast<octomap::key_type>(k[2]))};
 }
 
 bool inKeyRange(const Key& k) {
   return std::all_of(k.begin(), k.end(), [](int v) { return v >= 0 && v <= 0xFFFF; });
 }
 
-VoxelState stateOf(const RoiOcTree& tree, const Key& k) {
+VoxelState stateOf(const DualMap& map, const Key& k) {
   if (!inKeyRange(k)) return VoxelState::Unknown;
-  const RoiOcTreeNode* node = tree.search(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0]),
-                                                             static_cast<octomap::key_type>(k[1]),
-                                                             static_cast<octomap::key_type>(k[2])));
-  return node == nullptr ? VoxelState::Unknown : classifyLogOdds(node->getLogOdds());
+  return map.roiMapState(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0]),
+                                            static_cast<octomap::key_type>(k[1]),
+                                            static_cast<octomap::key_type>(k[2])));
 }
 
-/// Leaf-resolution keys of the ROI voxels whose centre is inside the sphere
-/// (a pruned ROI leaf stands for all the finest voxels under it).
+/// Leaf-resolution keys of the ROI voxels whose centre is inside the sphere.
 std::vector<Key> roiKeys(const DualMap& map) {
-  const RoiOcTree& tree = map.roiTree();
-  const AttentionRegion& region = map.attention();
   std::vector<Key> keys;
-  if (tree.getRoot() == nullptr) return keys;
-  const Eigen::Vector3d lo = region.center.array() - region.radius;
-  const Eigen::Vector3d hi = region.center.array() + region.radius;
-  const octomap::point3d min(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
-                             static_cast<float>(lo.z()));
-  const octomap::point3d max(static_cast<float>(hi.x()), static_cast<float>(hi.y()),
-                             static_cast<float>(hi.z()));
-  const unsigned depth = tree.getTreeDepth();
-  for (auto it = tree.begin_leafs_bbx(min, max), end = tree.end_leafs_bbx(); it != end; ++it) {
-    if (!it->isRoi()) continue;
-    const octomap::OcTreeKey base = it.getIndexKey();
-    const int span = 1 << (depth - it.getDepth());
-    for (int dx = 0; dx < span; ++dx) {
-      for (int dy = 0; dy < span; ++dy) {
-        for (int dz = 0; dz < span; ++dz) {
-          const Key k{base[0] + dx, base[1] + dy, base[2] + dz};
-          if (region.contains(centerOf(tree, k))) keys.push_back(k);
-        }
-      }
-    }
-  }
+  map.forEachRoiKeyInAttention([&](const octomap::OcTreeKey& k) {
+    keys.push_back(Key{k[0], k[1], k[2]});
+  });
   return keys;
 }
 
@@ -69,22 +52,23 @@ std::vector<Eigen::Vector3d> roiVoxelCenters(const DualMap& map) {
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<Eigen::Vector3d> centers;
   centers.reserve(keys.size());
-  for (const Key& k : keys) centers.push_back(centerOf(map.roiTree(), k));
+  const detail::KeyGrid grid = roiGrid(map);
+  for (const Key& k : keys) centers.push_back(centerOf(grid, k));
   return centers;
 }
 
 std::vector<Eigen::Vector3d> roiFrontierTargets(const DualMap& map) {
-  const RoiOcTree& tree = map.roiTree();
+  const detail::KeyGrid grid = roiGrid(map);
   std::set<Key> frontier;
   for (const Key& roi : roiKeys(map)) {
     for (const auto& n : kNeighbours) {
       const Key candidate{roi[0] + n[0], roi[1] + n[1], roi[2] + n[2]};
       if (!inKeyRange(candidate) || frontier.count(candidate) > 0) continue;
-      if (!map.attention().contains(centerOf(tree, candidate))) continue;
-      if (stateOf(tree, candidate) != VoxelState::Free) continue;
+      if (!map.attention().contains(centerOf(grid, candidate))) continue;
+      if (stateOf(map, candidate) != VoxelState::Free) continue;
       for (const auto& m : kNeighbours) {
         const Key next{candidate[0] + m[0], candidate[1] + m[1], candidate[2] + m[2]};
-        if (stateOf(tree, next) == VoxelState::Unknown) {
+        if (stateOf(map, next) == VoxelState::Unknown) {
           frontier.insert(candidate);
           break;
         }
@@ -93,7 +77,7 @@ std::vector<Eigen::Vector3d> roiFrontierTargets(const DualMap& map) {
   }
   std::vector<Eigen::Vector3d> centers;
   centers.reserve(frontier.size());
-  for (const Key& k : frontier) centers.push_back(centerOf(tree, k));
+  for (const Key& k : frontier) centers.push_back(centerOf(grid, k));
   return centers;
 }
 

@@ -32,13 +32,15 @@ struct RayCounts {
 RayCounts castGainRay(const DualMap& map, const Eigen::Vector3d& origin,
                       const Eigen::Vector3d& direction, double max_range) {
   RayCounts counts;
-  map.castRay(origin, direction, max_range, [&](const RayVoxel& voxel) {
-    const bool unknown = voxel.state == VoxelState::Unknown;
+  map.walkRay(origin, direction, max_range, [&](const RayStep& voxel) {
+    const VoxelState state = voxel.state();
+    const bool unknown = state == VoxelState::Unknown;
+    const bool in_attention = voxel.inAttention();
     ++counts.voxels;
     counts.unknown += unknown;
-    counts.attention += voxel.in_attention;
-    counts.unknown_attention += unknown && voxel.in_attention;
-    return voxel.state != VoxelState::Occupied;  // the occupied voxel counts, then the ray ends
+    counts.attention += in_attention;
+    counts.unknown_attention += unknown && in_attention;
+    return state != VoxelState::Occupied;  // the occupied voxel counts, then the ray ends
   });
   return counts;
 }

@@ -1,5 +1,5 @@
 // DualMap::insert: one scan into the map with OctoMap's insertPointCloud
-// semantics, each tree walking only its own part of every ray.
+// semantics; in dual mode each dense map walks only its own part of every ray.
 
 #include <fvp/core/error.hpp>
 #include <fvp/map/dual_map.hpp>
@@ -8,8 +8,6 @@
 #include <vector>
 
 #include "key_set.hpp"
-#include "key_walk.hpp"
-#include "sphere_interval.hpp"
 
 namespace fvp {
 namespace {
@@ -32,27 +30,16 @@ struct Intervals {
 
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
-/// Which part of the map a tree owns in dual mode, with the margins that make
-/// its ray intervals cover every one of its voxels a ray touches: any point
-/// of a voxel lies within sqrt(3) * resolution of any other.
+/// The parts of a ray each map of the dual map walks, with the margins that
+/// make them cover every voxel it owns (kOwned: fine voxels whose cube touches
+/// the sphere, coarse voxels whose cube reaches outside it) that the ray
+/// touches: any point of a voxel lies within sqrt(3) * resolution of any other.
 class Ownership {
  public:
   Ownership(const AttentionRegion& attention, double fine_resolution, double coarse_resolution)
       : center_(attention.center),
-        radius_(attention.radius),
-        fine_half_(0.5 * fine_resolution),
-        coarse_half_(0.5 * coarse_resolution),
         fine_walk_radius_(attention.radius + 2.0 * fine_resolution),
         coarse_hole_radius_(attention.radius - 2.0 * coarse_resolution) {}
-
-  /// The fine tree owns the fine voxels whose cube touches the sphere.
-  bool fineOwns(const Eigen::Vector3d& voxel_center) const {
-    return detail::cubeTouchesBall(voxel_center, fine_half_, center_, radius_);
-  }
-  /// The coarse tree owns the coarse voxels whose cube reaches outside it.
-  bool coarseOwns(const Eigen::Vector3d& voxel_center) const {
-    return detail::cubeLeavesBall(voxel_center, coarse_half_, center_, radius_);
-  }
 
   Intervals fineIntervals(const detail::WalkRay& ray) const {
     Intervals out;
@@ -76,45 +63,27 @@ class Ownership {
 
  private:
   Eigen::Vector3d center_;
-  double radius_, fine_half_, coarse_half_, fine_walk_radius_, coarse_hole_radius_;
+  double fine_walk_radius_, coarse_hole_radius_;
 };
 
-template <class Tree>
-Eigen::Vector3d keyCenter(const Tree& tree, const octomap::OcTreeKey& key) {
-  return {tree.keyToCoord(key[0]), tree.keyToCoord(key[1]), tree.keyToCoord(key[2])};
+/// Free keys of the whole `ray` in `tree` (single modes).
+void collectFree(const RoiOcTree& tree, const detail::WalkRay& ray, detail::KeySet& free) {
+  detail::walkKeys(tree, ray, detail::WalkEnd::OctoMapScan, 0.0, kUnbounded,
+                   [&](const octomap::OcTreeKey& key, double) {
+                     free.insert(key);
+                     return true;
+                   });
 }
 
-/// Free keys of `ray` in `tree` within `intervals` that `owns` accepts.
-template <class Tree, class Owns>
-void collectFree(const Tree& tree, const detail::WalkRay& ray, const Intervals& intervals,
-                 const Owns& owns, detail::KeySet& free) {
-  for (int i = 0; i < intervals.count; ++i) {
-    detail::walkKeys(tree, ray, detail::WalkEnd::OctoMapScan, intervals.span[i].first,
-                     intervals.span[i].second, [&](const octomap::OcTreeKey& key, double) {
-                       if (owns(keyCenter(tree, key))) free.insert(key);
-                       return true;
-                     });
-  }
-}
-
-template <class Tree, class Owns>
-void collectEndpoint(const Tree& tree, const octomap::point3d& end, bool roi, const Owns& owns,
-                     ScanKeys& keys) {
+void collectEndpoint(const RoiOcTree& tree, const octomap::point3d& end, bool roi, ScanKeys& keys) {
   octomap::OcTreeKey key;
-  if (!tree.coordToKeyChecked(end, key) || !owns(keyCenter(tree, key))) return;
+  if (!tree.coordToKeyChecked(end, key)) return;
   keys.occupied.insert(key);
   if (roi) keys.roi.insert(key);
 }
 
 /// OctoMap's insertPointCloud order: free cells that are not occupied, then
-/// occupied cells (ROI octree: with their ROI update).
-void applyUpdates(octomap::OcTree& tree, const ScanKeys& keys) {
-  keys.free.forEach([&](const octomap::OcTreeKey& key) {
-    if (!keys.occupied.contains(key)) tree.updateNode(key, false);
-  });
-  keys.occupied.forEach([&](const octomap::OcTreeKey& key) { tree.updateNode(key, true); });
-}
-
+/// occupied cells, with the ROI octree's endpoint update.
 void applyUpdates(RoiOcTree& tree, const ScanKeys& keys) {
   keys.free.forEach([&](const octomap::OcTreeKey& key) {
     if (!keys.occupied.contains(key)) tree.updateNode(key, false);
@@ -144,6 +113,34 @@ octomap::point3d toPoint3d(const Eigen::Vector3d& v) {
   return octomap::point3d(roundToFloat(v.x()), roundToFloat(v.y()), roundToFloat(v.z()));
 }
 
+/// Marks the free voxels of `ray` within `intervals` that the map owns.
+template <class Lookup>
+void markFree(const detail::KeyGrid& grid, const detail::WalkRay& ray, const Intervals& intervals,
+              VoxelArrays& voxels, Lookup&& lookup) {
+  for (int i = 0; i < intervals.count; ++i) {
+    detail::walkKeys(
+        grid, ray, detail::WalkEnd::OctoMapScan, intervals.span[i].first, intervals.span[i].second,
+        [&](const octomap::OcTreeKey& key, double) {
+          const std::ptrdiff_t v = lookup(key);
+          if (v >= 0 && (voxels.bits(static_cast<std::size_t>(v)) & voxel_bits::kOwned) != 0) {
+            voxels.mark(static_cast<std::size_t>(v), VoxelArrays::kMarkFree);
+          }
+          return true;
+        });
+  }
+}
+
+template <class Lookup>
+void markEndpoint(const detail::KeyGrid& grid, const octomap::point3d& end, bool roi,
+                  VoxelArrays& voxels, Lookup&& lookup) {
+  octomap::OcTreeKey key;
+  if (!grid.coordToKeyChecked(end, key)) return;
+  const std::ptrdiff_t v = lookup(key);
+  if (v < 0 || (voxels.bits(static_cast<std::size_t>(v)) & voxel_bits::kOwned) == 0) return;
+  voxels.mark(static_cast<std::size_t>(v),
+              roi ? VoxelArrays::kMarkHit | VoxelArrays::kMarkRoi : VoxelArrays::kMarkHit);
+}
+
 }  // namespace
 
 void DualMap::insert(const LabeledCloud& cloud) {
@@ -152,39 +149,55 @@ void DualMap::insert(const LabeledCloud& cloud) {
                 std::to_string(cloud.points.size()) + " points");
   }
   if (!cloud.origin.allFinite()) throw Error("map insert: the sensor origin is not finite");
+  if (dual()) {
+    insertDense(cloud);
+  } else {
+    insertTree(cloud);
+  }
+}
+
+void DualMap::insertDense(const LabeledCloud& cloud) {
   const octomap::point3d origin = toPoint3d(cloud.origin);
   const double max_range = config_.max_range > 0 ? config_.max_range : -1.0;
-  const Ownership ownership(attention_, fine_->getResolution(),
-                            coarse_ ? coarse_->getResolution() : 1.0);
-  const auto everything = [](const Eigen::Vector3d&) { return true; };
-  const auto fine_owns = [&](const Eigen::Vector3d& c) { return ownership.fineOwns(c); };
-  const auto coarse_owns = [&](const Eigen::Vector3d& c) { return ownership.coarseOwns(c); };
-  Intervals whole_ray;
-  whole_ray.add(0.0, kUnbounded);
-
-  ScanKeys fine_keys, coarse_keys;
+  const Ownership ownership(attention_, fine_grid_.getResolution(), coarse_grid_.getResolution());
+  const auto fine_index = [&](const octomap::OcTreeKey& key) { return fine_dense_.index(key); };
+  VoxelBlocks::Cursor cursor;
+  const auto coarse_bits = [&](const Eigen::Vector3d& c) { return coarseStaticBits(c); };
+  const auto coarse_index = [&](const octomap::OcTreeKey& key) {
+    return static_cast<std::ptrdiff_t>(coarse_dense_.touch(key, cursor, coarse_grid_, coarse_bits));
+  };
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     if (!cloud.points[i].allFinite()) continue;
     const auto [end, hit] = rayEnd(origin, toPoint3d(cloud.points[i]), max_range);
-    const bool roi = cloud.roi[i] != 0;
-    const bool has_length = !(end == origin);
-    const detail::WalkRay ray = has_length ? detail::makeScanRay(origin, end) : detail::WalkRay{};
-    if (!coarse_) {
-      if (has_length) collectFree(*fine_, ray, whole_ray, everything, fine_keys.free);
-      if (hit) collectEndpoint(*fine_, end, roi, everything, fine_keys);
-      continue;
-    }
-    if (has_length) {
-      collectFree(*fine_, ray, ownership.fineIntervals(ray), fine_owns, fine_keys.free);
-      collectFree(*coarse_, ray, ownership.coarseIntervals(ray), coarse_owns, coarse_keys.free);
+    if (!(end == origin)) {
+      const detail::WalkRay ray = detail::makeScanRay(origin, end);
+      markFree(fine_grid_, ray, ownership.fineIntervals(ray), fine_dense_, fine_index);
+      markFree(coarse_grid_, ray, ownership.coarseIntervals(ray), coarse_dense_, coarse_index);
     }
     if (hit) {
-      collectEndpoint(*fine_, end, roi, fine_owns, fine_keys);
-      collectEndpoint(*coarse_, end, roi, coarse_owns, coarse_keys);
+      const bool roi = cloud.roi[i] != 0;
+      markEndpoint(fine_grid_, end, roi, fine_dense_, fine_index);
+      markEndpoint(coarse_grid_, end, roi, coarse_dense_, coarse_index);
     }
   }
-  applyUpdates(*fine_, fine_keys);
-  if (coarse_) applyUpdates(*coarse_, coarse_keys);
+  fine_dense_.applyMarks(model_);
+  coarse_dense_.applyMarks(model_);
+  invalidateTrees();
+}
+
+void DualMap::insertTree(const LabeledCloud& cloud) {
+  const octomap::point3d origin = toPoint3d(cloud.origin);
+  const double max_range = config_.max_range > 0 ? config_.max_range : -1.0;
+  ScanKeys keys;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!cloud.points[i].allFinite()) continue;
+    const auto [end, hit] = rayEnd(origin, toPoint3d(cloud.points[i]), max_range);
+    if (!(end == origin)) {
+      collectFree(*fine_, detail::makeScanRay(origin, end), keys.free);
+    }
+    if (hit) collectEndpoint(*fine_, end, cloud.roi[i] != 0, keys);
+  }
+  applyUpdates(*fine_, keys);
 }
 
 }  // namespace fvp

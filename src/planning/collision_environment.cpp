@@ -5,8 +5,17 @@
 namespace fvp {
 
 std::shared_ptr<const octomap::OcTree> collisionOctree(const DualMap& map) {
-  if (const octomap::OcTree* coarse = map.coarseTree())
-    return std::shared_ptr<const octomap::OcTree>(coarse, [](const octomap::OcTree*) {});
+  if (map.mode() == MapMode::Dual) {
+    // The coarse voxels OctoMap calls occupied (p >= 0.5), as for the single
+    // tree below: free and unknown space are no obstacle, and building the
+    // whole coarse tree after every scan would cost far more.
+    auto tree = std::make_shared<octomap::OcTree>(map.config().coarse_resolution);
+    map.forEachCoarseVoxel([&](const octomap::OcTreeKey& key, float log_odds) {
+      if (log_odds >= tree->getOccupancyThresLog()) tree->setNodeValue(key, log_odds, true);
+    });
+    tree->updateInnerOccupancy();
+    return tree;
+  }
   const RoiOcTree& roi = map.roiTree();
   auto tree = std::make_shared<octomap::OcTree>(roi.getResolution());
   for (auto it = roi.begin_leafs(), end = roi.end_leafs(); it != end; ++it) {

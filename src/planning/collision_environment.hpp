@@ -1,7 +1,7 @@
 #pragma once
-// The obstacle octree the motion planner sees: the planner's coarse OcTree in
-// dual mode (shared, not copied), else an OcTree built from the single ROI
-// octree's occupied leaves at its resolution. Private to the planning module.
+// The obstacle octree the motion planner sees: an OcTree of the occupied
+// voxels of the coarse map (dual mode) or of the single ROI octree, at its
+// resolution. Private to the planning module.
 
 #include <octomap/OcTree.h>
 
@@ -10,8 +10,7 @@
 
 namespace fvp {
 
-/// The obstacles of `map` as an OcTree; in dual mode it aliases the map's
-/// coarse tree, so the map must outlive it.
+/// The obstacles of `map` as an OcTree of its own.
 std::shared_ptr<const octomap::OcTree> collisionOctree(const DualMap& map);
 
 }  // namespace fvp

@@ -4,9 +4,16 @@
 // a 6 cm sphere around the cluster. Every variant integrates the same points
 // and evaluates the same candidate viewpoint with the same rays.
 //
-//   build/tests/benchmarks/fvp_bench_map
+// Rows: dual (the dense dual map), single_fine (plain OctoMap: one 3 mm
+// octomap::OcTree, insertPointCloud, and an IG walk over computeRayKeys and
+// search), single_fine_fvp and single_coarse (fvp's single-map ablations, one
+// ROI octree). EvaluateViewpoint reports s_per_voxel: CPU time per voxel
+// visited.
+//
+//   build/release/tests/benchmarks/fvp_bench_map --benchmark_repetitions=3
 
 #include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
 
 #include <cmath>
 #include <fvp/core/pose.hpp>
@@ -153,6 +160,74 @@ MapConfig configFor(MapMode mode) {
   return config;
 }
 
+octomap::Pointcloud toOctomap(const LabeledCloud& cloud) {
+  octomap::Pointcloud out;
+  for (const Eigen::Vector3d& p : cloud.points) {
+    out.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+  }
+  return out;
+}
+
+octomap::point3d toPoint(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z()));
+}
+
+constexpr double kFine = 0.003;
+
+std::unique_ptr<octomap::OcTree> plainFineTree(const octomap::Pointcloud& points,
+                                               const Eigen::Vector3d& origin) {
+  auto tree = std::make_unique<octomap::OcTree>(kFine);
+  tree->insertPointCloud(points, toPoint(origin), configFor(MapMode::SingleFine).max_range);
+  return tree;
+}
+
+/// The information gain of a pose over a plain OctoMap tree, as a user of
+/// OctoMap would write it: computeRayKeys to the ray's end, search each key,
+/// stop after the first occupied voxel.
+ViewpointGain plainGain(const octomap::OcTree& tree, const AttentionRegion& region,
+                        const std::vector<Eigen::Vector3d>& rays, const Pose& pose,
+                        double max_range) {
+  ViewpointGain gain;
+  octomap::KeyRay keys;
+  const Eigen::Vector3d origin = pose.translation();
+  double attention_sum = 0, unknown_sum = 0;
+  for (const Eigen::Vector3d& r : rays) {
+    const Eigen::Vector3d end = origin + max_range * (pose.linear() * r).normalized();
+    if (!tree.computeRayKeys(toPoint(origin), toPoint(end), keys)) continue;
+    std::size_t n = 0, unknown = 0, attention = 0, unknown_attention = 0;
+    for (const octomap::OcTreeKey& key : keys) {
+      const octomap::OcTreeNode* node = tree.search(key);
+      const VoxelState s = node ? classifyLogOdds(node->getLogOdds()) : VoxelState::Unknown;
+      const octomap::point3d c = tree.keyToCoord(key);
+      const bool in = region.contains(Eigen::Vector3d(c.x(), c.y(), c.z()));
+      ++n;
+      unknown += s == VoxelState::Unknown;
+      attention += in;
+      unknown_attention += in && s == VoxelState::Unknown;
+      if (s == VoxelState::Occupied) break;
+    }
+    if (attention > 0) attention_sum += static_cast<double>(unknown_attention) / attention;
+    if (n > 0) unknown_sum += static_cast<double>(unknown) / n;
+    gain.voxels += n;
+    gain.unknown_voxels += unknown;
+  }
+  gain.rays = rays.size();
+  gain.attention = attention_sum / static_cast<double>(rays.size());
+  gain.unknown = unknown_sum / static_cast<double>(rays.size());
+  return gain;
+}
+
+void BM_IntegrateFramePlainOctoMap(benchmark::State& state) {
+  const LabeledCloud& cloud = frame();
+  const octomap::Pointcloud points = toOctomap(cloud);
+  for (auto _ : state) {
+    const auto tree = plainFineTree(points, cloud.origin);
+    benchmark::DoNotOptimize(tree->size());
+  }
+  state.counters["points"] = static_cast<double>(cloud.points.size());
+}
+
 void BM_IntegrateFrame(benchmark::State& state, MapMode mode) {
   const LabeledCloud& cloud = frame();
   for (auto _ : state) {
@@ -174,13 +249,43 @@ const DualMap& integratedMap(MapMode mode) {
   return *map;
 }
 
+/// A candidate 0.3 m from the cluster, 60 degrees around it from the first view.
+Pose candidatePose() {
+  const Eigen::Vector3d first = kEye - kCluster;
+  const Eigen::Vector3d around = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitZ()) * first;
+  return lookAt(kCluster + around, kCluster);
+}
+
+void reportGain(benchmark::State& state, const ViewpointGain& gain) {
+  state.counters["rays"] = static_cast<double>(gain.rays);
+  state.counters["voxels"] = static_cast<double>(gain.voxels);
+  state.counters["unknown_voxels"] = static_cast<double>(gain.unknown_voxels);
+  state.counters["ig_attention"] = gain.attention;
+  state.counters["ig_unknown"] = gain.unknown;
+  state.counters["s_per_voxel"] = benchmark::Counter(
+      static_cast<double>(gain.voxels),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_EvaluateViewpointPlainOctoMap(benchmark::State& state) {
+  const LabeledCloud& cloud = frame();
+  const auto tree = plainFineTree(toOctomap(cloud), cloud.origin);
+  const std::vector<Eigen::Vector3d> rays =
+      cameraRayGrid(StereoCamera::fieldDefault(), GainConfig{});
+  const Pose candidate = candidatePose();
+  ViewpointGain gain;
+  for (auto _ : state) {
+    gain = plainGain(*tree, attention(), rays, candidate, GainConfig{}.max_range);
+    double sink = gain.attention + gain.unknown;
+    benchmark::DoNotOptimize(sink);
+  }
+  reportGain(state, gain);
+}
+
 void BM_EvaluateViewpoint(benchmark::State& state, MapMode mode) {
   const DualMap& map = integratedMap(mode);
   const StereoCamera camera = StereoCamera::fieldDefault();
-  // A candidate 0.3 m from the cluster, 60 degrees around it from the first view.
-  const Eigen::Vector3d first = kEye - kCluster;
-  const Eigen::Vector3d around = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitZ()) * first;
-  const Pose candidate = lookAt(kCluster + around, kCluster);
+  const Pose candidate = candidatePose();
   const GainConfig config;  // 32 x 24 rays, 0.6 m
   ViewpointGain gain;
   for (auto _ : state) {
@@ -190,20 +295,22 @@ void BM_EvaluateViewpoint(benchmark::State& state, MapMode mode) {
     double sink = gain.attention + gain.unknown;
     benchmark::DoNotOptimize(sink);
   }
-  state.counters["rays"] = static_cast<double>(gain.rays);
-  state.counters["voxels"] = static_cast<double>(gain.voxels);
-  state.counters["unknown_voxels"] = static_cast<double>(gain.unknown_voxels);
-  state.counters["ig_attention"] = gain.attention;
-  state.counters["ig_unknown"] = gain.unknown;
+  reportGain(state, gain);
 }
 
 BENCHMARK_CAPTURE(BM_IntegrateFrame, dual, MapMode::Dual)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_IntegrateFrame, single_fine, MapMode::SingleFine)
+BENCHMARK(BM_IntegrateFramePlainOctoMap)
+    ->Name("BM_IntegrateFrame/single_fine")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IntegrateFrame, single_fine_fvp, MapMode::SingleFine)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_IntegrateFrame, single_coarse, MapMode::SingleCoarse)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EvaluateViewpoint, dual, MapMode::Dual)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EvaluateViewpoint, single_fine, MapMode::SingleFine)
+BENCHMARK(BM_EvaluateViewpointPlainOctoMap)
+    ->Name("BM_EvaluateViewpoint/single_fine")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EvaluateViewpoint, single_fine_fvp, MapMode::SingleFine)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EvaluateViewpoint, single_coarse, MapMode::SingleCoarse)
     ->Unit(benchmark::kMillisecond);

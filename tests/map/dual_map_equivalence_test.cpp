@@ -1,13 +1,20 @@
-// The dual map against plain OctoMap trees given the same rays: inside the
-// Attention Region it must hold exactly what a plain fine OcTree holds,
-// outside exactly what a plain coarse OcTree holds.
+// The dual map (dense voxel blocks) against plain OctoMap trees given the same
+// rays: inside the Attention Region it must hold exactly what a plain fine
+// OcTree holds (and the ROI values of an ROI octree updated through OctoMap's
+// own computeUpdate), outside exactly what a plain coarse OcTree holds; and
+// every candidate's information gain must be the one those trees give.
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
 #include <cmath>
 #include <fvp/core/error.hpp>
+#include <fvp/core/pose.hpp>
+#include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/dual_map.hpp>
+#include <fvp/map/information_gain.hpp>
+#include <fvp/map/key_walk.hpp>
+#include <fvp/map/sphere_interval.hpp>
 #include <map>
 #include <memory>
 #include <vector>
@@ -35,7 +42,8 @@ VoxelState plainState(const octomap::OcTree& tree, const octomap::OcTreeKey& key
   return node ? classifyLogOdds(node->getLogOdds()) : VoxelState::Unknown;
 }
 
-Eigen::Vector3d keyCenter(const octomap::OcTree& tree, const octomap::OcTreeKey& k) {
+template <class Tree>
+Eigen::Vector3d keyCenter(const Tree& tree, const octomap::OcTreeKey& k) {
   return {tree.keyToCoord(k[0]), tree.keyToCoord(k[1]), tree.keyToCoord(k[2])};
 }
 
@@ -86,6 +94,24 @@ std::unique_ptr<octomap::OcTree> plainTree(const Scene& scene, double resolution
   return tree;
 }
 
+/// The ROI octree of today given every scan whole: OctoMap's computeUpdate
+/// for the keys, free updates, then each endpoint key's ROI update (+hit when
+/// any point of the scan in it is ROI).
+std::unique_ptr<RoiOcTree> plainRoiTree(const Scene& scene, double resolution, double max_range) {
+  auto tree = std::make_unique<RoiOcTree>(resolution);
+  for (const LabeledCloud& scan : scene.scans) {
+    octomap::KeySet free, occupied;
+    tree->computeUpdate(toOctomap(scan), toPoint(scan.origin), free, occupied, max_range);
+    octomap::KeySet roi;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+      if (scan.roi[i] != 0) roi.insert(tree->coordToKey(toPoint(scan.points[i])));
+    }
+    for (const octomap::OcTreeKey& key : free) tree->updateNode(key, false);
+    for (const octomap::OcTreeKey& key : occupied) tree->integrateEndpoint(key, roi.count(key) > 0);
+  }
+  return tree;
+}
+
 template <class Tree, class F>
 void forEachKeyInBox(const Tree& tree, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                      F&& f) {
@@ -114,6 +140,7 @@ struct Integrated {
   Scene scene;
   std::unique_ptr<DualMap> map;
   std::unique_ptr<octomap::OcTree> fine, coarse;
+  std::unique_ptr<RoiOcTree> fine_roi;
 };
 
 const Integrated& integrated(double max_range) {
@@ -127,6 +154,7 @@ const Integrated& integrated(double max_range) {
   for (const LabeledCloud& scan : out.scene.scans) out.map->insert(scan);
   out.fine = plainTree(out.scene, 0.003, max_range);
   out.coarse = plainTree(out.scene, 0.01, max_range);
+  out.fine_roi = plainRoiTree(out.scene, 0.003, max_range);
   return out;
 }
 
@@ -139,7 +167,7 @@ void checkFineTree(double max_range) {
   const auto& plain = data.fine;
 
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(scene.region.radius + 0.006);
-  std::size_t compared = 0, known = 0;
+  std::size_t compared = 0, known = 0, roi = 0;
   forEachKeyInBox(*plain, scene.region.center - margin, scene.region.center + margin,
                   [&](const octomap::OcTreeKey& key) {
                     const Eigen::Vector3d c = keyCenter(*plain, key);
@@ -154,8 +182,19 @@ void checkFineTree(double max_range) {
                     ++compared;
                     if (ref == nullptr) return;
                     ++known;
-                    ASSERT_FLOAT_EQ(dual->getLogOdds(), ref->getLogOdds()) << c.transpose();
+                    ASSERT_EQ(dual->getLogOdds(), ref->getLogOdds()) << c.transpose();
+                    const RoiOcTreeNode* ref_roi = data.fine_roi->search(key);
+                    ASSERT_NE(ref_roi, nullptr);
+                    ASSERT_EQ(dual->getLogOdds(), ref_roi->getLogOdds()) << c.transpose();
+                    ASSERT_EQ(dual->getRoiLogOdds(), ref_roi->getRoiLogOdds()) << c.transpose();
+                    roi += ref_roi->isRoi();
+                    // The dense map's own answers, without the built tree.
+                    ASSERT_EQ(map.roiMapState(key), classifyLogOdds(ref->getLogOdds()));
+                    if (scene.region.contains(c)) {
+                      ASSERT_EQ(map.isRoi(c), ref_roi->isRoi());
+                    }
                   });
+  EXPECT_GT(roi, 100u);  // ROI evidence was exercised
   EXPECT_GT(compared, 30000u);
   EXPECT_GT(known, 3000u);  // the scans really reached into the sphere
 }
@@ -181,7 +220,7 @@ void checkCoarseTree(double max_range) {
     if (ref == nullptr) return;
     ++known;
     if (scene.region.contains(c)) ++straddling;
-    ASSERT_FLOAT_EQ(dual->getLogOdds(), ref->getLogOdds()) << c.transpose();
+    ASSERT_EQ(dual->getLogOdds(), ref->getLogOdds()) << c.transpose();
   });
   EXPECT_GT(known, 3000u);
   EXPECT_GT(straddling, 10u);  // boundary voxels were exercised
@@ -210,8 +249,100 @@ void checkQueries(double max_range) {
   EXPECT_GT(known, 2000);
 }
 
+/// OctoMap's tree of each voxel visited by one ray, as the dual map's walk
+/// was over trees: the coarse tree outside the sphere, the fine inside.
+struct TreeCounts {
+  std::size_t voxels = 0, unknown = 0, attention = 0, unknown_attention = 0;
+};
+
+template <class Tree>
+bool countTreeVoxels(const Tree& tree, const AttentionRegion& region, const detail::WalkRay& ray,
+                     double ta, double tb, TreeCounts& counts) {
+  return detail::walkKeys(
+      tree, ray, detail::WalkEnd::Interval, ta, tb, [&](const octomap::OcTreeKey& key, double) {
+        const auto* node = tree.search(key);
+        const VoxelState state =
+            node == nullptr ? VoxelState::Unknown : classifyLogOdds(node->getLogOdds());
+        const bool in = region.contains(keyCenter(tree, key));
+        const bool unknown = state == VoxelState::Unknown;
+        ++counts.voxels;
+        counts.unknown += unknown;
+        counts.attention += in;
+        counts.unknown_attention += unknown && in;
+        return state != VoxelState::Occupied;
+      });
+}
+
+TreeCounts treeRay(const Integrated& data, const Eigen::Vector3d& origin,
+                   const Eigen::Vector3d& direction, double length) {
+  const AttentionRegion& region = data.scene.region;
+  const detail::WalkRay ray = detail::makeRay(origin, direction.normalized(), length);
+  TreeCounts counts;
+  const auto inside = detail::lineSphereInterval(ray.originVector(), ray.directionVector(),
+                                                 region.center, region.radius);
+  if (!inside || inside->second <= 0 || inside->first >= length) {
+    countTreeVoxels(*data.coarse, region, ray, 0.0, length, counts);
+    return counts;
+  }
+  const double t0 = std::max(0.0, inside->first), t1 = std::min(length, inside->second);
+  if (t0 > 0 && !countTreeVoxels(*data.coarse, region, ray, 0.0, t0, counts)) return counts;
+  if (!countTreeVoxels(*data.fine_roi, region, ray, t0, t1, counts)) return counts;
+  if (t1 < length) countTreeVoxels(*data.coarse, region, ray, t1, length, counts);
+  return counts;
+}
+
+/// The gain of a pose by its definition over the reference trees.
+ViewpointGain treeGain(const Integrated& data, const std::vector<Eigen::Vector3d>& rays,
+                       const Pose& pose, double max_range) {
+  ViewpointGain gain;
+  double attention_sum = 0, unknown_sum = 0;
+  for (const Eigen::Vector3d& r : rays) {
+    const TreeCounts c = treeRay(data, pose.translation(), pose.linear() * r, max_range);
+    if (c.attention > 0) attention_sum += static_cast<double>(c.unknown_attention) / c.attention;
+    if (c.voxels > 0) unknown_sum += static_cast<double>(c.unknown) / c.voxels;
+    gain.voxels += c.voxels;
+    gain.attention_voxels += c.attention;
+  }
+  gain.rays = rays.size();
+  gain.attention = attention_sum / static_cast<double>(rays.size());
+  gain.unknown = unknown_sum / static_cast<double>(rays.size());
+  return gain;
+}
+
+void checkGains(double max_range) {
+  const Integrated& data = integrated(max_range);
+  const AttentionRegion& region = data.scene.region;
+  const StereoCamera camera = StereoCamera::fieldDefault();
+  const GainConfig config{16, 12, 0.6};
+  const std::vector<Eigen::Vector3d> rays = cameraRayGrid(camera, config);
+  // Candidates on two rings around the sphere and one inside it.
+  std::vector<Pose> candidates;
+  for (int i = 0; i < 12; ++i) {
+    const double a = 2 * M_PI * i / 12;
+    for (const double distance : {0.18, 0.32}) {
+      const Eigen::Vector3d eye =
+          region.center + distance * Eigen::Vector3d(std::cos(a), std::sin(a), 0.3 * (i % 3 - 1));
+      candidates.push_back(lookAt(eye, region.center));
+    }
+  }
+  candidates.push_back(lookAt(region.center + Eigen::Vector3d(0.01, 0.005, 0.0),
+                              region.center + Eigen::Vector3d(0.2, 0, 0)));
+  double attention_sum = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    SCOPED_TRACE(i);
+    const ViewpointGain expected = treeGain(data, rays, candidates[i], config.max_range);
+    const ViewpointGain got = evaluateViewpoint(*data.map, camera, candidates[i], config);
+    EXPECT_EQ(got.voxels, expected.voxels);
+    EXPECT_EQ(got.attention_voxels, expected.attention_voxels);
+    EXPECT_NEAR(got.attention, expected.attention, 1e-12);
+    EXPECT_NEAR(got.unknown, expected.unknown, 1e-12);
+    attention_sum += expected.attention;
+  }
+  EXPECT_GT(attention_sum, 0.5);  // the candidates do see the sphere
+}
+
 // One test per max range (each test runs in its own process: the scene is
-// integrated once for all three checks).
+// integrated once for all the checks).
 TEST_P(DualMapEquivalence, MatchesPlainTrees) {
   {
     SCOPED_TRACE("fine tree inside the sphere = plain fine OcTree");
@@ -224,6 +355,10 @@ TEST_P(DualMapEquivalence, MatchesPlainTrees) {
   {
     SCOPED_TRACE("queries: fine inside, coarse outside");
     checkQueries(GetParam());
+  }
+  {
+    SCOPED_TRACE("every candidate's IG = the IG over the OctoMap trees");
+    checkGains(GetParam());
   }
 }
 

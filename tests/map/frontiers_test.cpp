@@ -8,6 +8,7 @@
 #include <fvp/core/rng.hpp>
 #include <fvp/map/frontiers.hpp>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace fvp {
@@ -26,7 +27,8 @@ HandBuilt handBuilt(MapMode mode) {
   region.center = Eigen::Vector3d(-0.2021, 0.3113, 0.9507);
   region.radius = 0.0391;
   HandBuilt out{DualMap(region, MapConfig{mode}), {}};
-  RoiOcTree& tree = out.map.roiTree();
+  auto built = std::make_unique<RoiOcTree>(out.map.resolutionAt(region.center));
+  RoiOcTree& tree = *built;
   Rng rng(21);
   // Three ROI blobs (one straddling the sphere's surface), a free shell
   // around them, and random free / occupied / unknown-probability voxels.
@@ -83,6 +85,8 @@ HandBuilt handBuilt(MapMode mode) {
   }
   tree.updateInnerOccupancy();
   tree.prune();
+  out.map.setTrees(mode == MapMode::Dual ? std::make_unique<octomap::OcTree>(0.01) : nullptr,
+                   std::move(built));
   return out;
 }
 

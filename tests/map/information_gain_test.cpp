@@ -12,6 +12,7 @@
 #include <fvp/map/information_gain.hpp>
 #include <limits>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <vector>
 
@@ -85,17 +86,21 @@ HandBuiltMap handBuiltMap(MapMode mode) {
   Rng rng(5);
   const Eigen::Vector3d far = Eigen::Vector3d::Constant(0.4);
   const Eigen::Vector3d near = Eigen::Vector3d::Constant(region.radius + 0.01);
+  auto fine = std::make_unique<RoiOcTree>(out.map.resolutionAt(region.center));
+  std::unique_ptr<octomap::OcTree> coarse;
   if (mode == MapMode::Dual) {
-    out.coarse = fillAtRandom(*out.map.coarseTree(), region.center - far, region.center + far, 0.35,
-                              0.012, 0.08, rng);
-    out.fine = fillAtRandom(out.map.roiTree(), region.center - near, region.center + near, 0.45,
-                            0.01, 0.1, rng);
+    coarse = std::make_unique<octomap::OcTree>(out.map.config().coarse_resolution);
+    out.coarse =
+        fillAtRandom(*coarse, region.center - far, region.center + far, 0.35, 0.012, 0.08, rng);
+    out.fine =
+        fillAtRandom(*fine, region.center - near, region.center + near, 0.45, 0.01, 0.1, rng);
   } else {
     const double occupied = mode == MapMode::SingleFine ? 0.002 : 0.012;
     const Eigen::Vector3d box = mode == MapMode::SingleFine ? Eigen::Vector3d::Constant(0.1) : far;
-    out.fine = fillAtRandom(out.map.roiTree(), region.center - box, region.center + box, 0.4,
-                            occupied, 0.08, rng);
+    out.fine =
+        fillAtRandom(*fine, region.center - box, region.center + box, 0.4, occupied, 0.08, rng);
   }
+  out.map.setTrees(std::move(coarse), std::move(fine));
   return out;
 }
 

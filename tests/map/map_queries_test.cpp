@@ -9,6 +9,7 @@
 #include <fvp/core/error.hpp>
 #include <fvp/map/frontiers.hpp>
 #include <fvp/map/map_files.hpp>
+#include <memory>
 #include <string>
 
 #include "test_scenes.hpp"
@@ -52,18 +53,19 @@ TEST(UnknownVolume, EmptyMapIsTheWholeSphere) {
 
 TEST(UnknownVolume, ShrinksByTheKnownVoxels) {
   DualMap map(region());
-  RoiOcTree& tree = map.roiTree();
+  auto tree = std::make_unique<RoiOcTree>(0.003);
   const double before = map.unknownVolumeInAttention();
   // 5 voxels inside: free, occupied, free, unknown-probability (observed all
   // the same), occupied.
   const float values[5] = {-1.0f, 2.0f, -0.5f, 0.1f, 0.9f};
   for (int i = 0; i < 5; ++i) {
-    tree.setNodeValue(
-        tree.coordToKey(region().center.x() + 0.003 * i, region().center.y(), region().center.z()),
+    tree->setNodeValue(
+        tree->coordToKey(region().center.x() + 0.003 * i, region().center.y(), region().center.z()),
         values[i]);
   }
   // One outside the sphere does not count.
-  tree.setNodeValue(tree.coordToKey(region().center.x() + 0.2, 0, 0), -1.0f);
+  tree->setNodeValue(tree->coordToKey(region().center.x() + 0.2, 0, 0), -1.0f);
+  map.setTrees(std::make_unique<octomap::OcTree>(0.01), std::move(tree));
   EXPECT_NEAR(map.unknownVolumeInAttention(), before - 5 * std::pow(0.003, 3), 1e-15);
 }
 

@@ -12,14 +12,24 @@
 // tree of its resolution given the same rays would be, within its own voxels.
 // A query point inside the sphere is answered by the fine tree, one outside by
 // the coarse tree.
+//
+// Storage (dual mode): the two maps are dense voxel blocks (dense_voxels.hpp),
+// the fine one over the Attention Region's cube, the coarse one in 16^3 blocks
+// allocated on first touch, holding exactly the leaf values the OctoMap trees
+// would hold. The OctoMap trees of the dual mode (coarseTree(), roiTree()) are
+// built from them on demand, for map files and viewers. The single-map modes
+// keep one OctoMap ROI octree, as the paper's ablations do.
 
 #include <octomap/OcTree.h>
 
 #include <Eigen/Core>
 #include <functional>
 #include <fvp/core/attention_region.hpp>
+#include <fvp/map/dense_voxels.hpp>
+#include <fvp/map/key_walk.hpp>
 #include <fvp/map/labeled_cloud.hpp>
 #include <fvp/map/roi_octree.hpp>
+#include <fvp/map/sphere_interval.hpp>
 #include <fvp/map/voxel_state.hpp>
 #include <memory>
 #include <string>
@@ -65,6 +75,19 @@ struct RayVoxel {
   bool fine = false;          // answered by the ROI octree (fine tree, or the single tree)
 };
 
+/// One voxel of a ray walk (DualMap::walkRay): its key in the tree that
+/// answers for it, and its flags byte (voxel_bits).
+struct RayStep {
+  octomap::OcTreeKey key;
+  double t_enter = 0;
+  std::uint8_t bits = 0;
+  bool fine = false;
+
+  VoxelState state() const { return voxel_bits::state(bits); }
+  bool inAttention() const { return (bits & voxel_bits::kInAttention) != 0; }
+  bool roi() const { return (bits & voxel_bits::kRoi) != 0; }
+};
+
 class DualMap {
  public:
   explicit DualMap(const AttentionRegion& attention, const MapConfig& config = {});
@@ -101,6 +124,11 @@ class DualMap {
   /// for each; stops when `visit` returns false or the ray leaves the map.
   void castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length,
                const std::function<bool(const RayVoxel&)>& visit) const;
+  /// castRay's walk, inline: visit(const RayStep&) is called for each voxel
+  /// with no indirect call and no tree search (dual mode: one flags load).
+  template <class Visit>
+  void walkRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length,
+               Visit&& visit) const;
 
   /// Unknown volume (m^3) inside the Attention Region: voxels of the ROI
   /// octree whose centre is inside the sphere and that were never observed
@@ -109,24 +137,171 @@ class DualMap {
   /// back in the 0.4-0.6 band is still observed, so this volume never grows.
   double unknownVolumeInAttention() const;
 
-  /// The coarse tree (dual mode), or nullptr in single modes.
-  const octomap::OcTree* coarseTree() const { return coarse_.get(); }
-  octomap::OcTree* coarseTree() { return coarse_.get(); }
-  /// The ROI octree: the fine tree (dual mode) or the single tree.
-  const RoiOcTree& roiTree() const { return *fine_; }
-  RoiOcTree& roiTree() { return *fine_; }
+  /// The coarse tree (dual mode), or nullptr in single modes. In dual mode it
+  /// is built from the dense blocks on the first call after a change (pruned,
+  /// inner nodes updated), so call it for files and viewers, not per voxel;
+  /// not safe to call from two threads at once.
+  const octomap::OcTree* coarseTree() const;
+  /// The ROI octree: the fine tree (dual mode, built as coarseTree()) or the
+  /// single tree. To change a map's voxels by hand, build trees and setTrees().
+  const RoiOcTree& roiTree() const;
 
-  /// Replaces the trees (map files loading). The trees must match the mode
-  /// and resolutions of the config; fvp::Error otherwise.
+  /// Replaces the map's content by these trees (map files loading, tests).
+  /// The trees must match the mode and resolutions of the config; fvp::Error
+  /// otherwise. Dual mode: fine nodes outside the Attention Region's cube are
+  /// dropped (the dual map never makes them).
   void setTrees(std::unique_ptr<octomap::OcTree> coarse, std::unique_ptr<RoiOcTree> fine);
 
+  /// Occupancy class of the ROI map's voxel at a leaf key (the fine map in
+  /// dual mode, whichever part of the sphere it is in; the single tree).
+  VoxelState roiMapState(const octomap::OcTreeKey& key) const;
+  /// Calls f(key) for the leaf keys of the ROI map's ROI voxels whose centre is
+  /// inside the Attention Region (a pruned ROI leaf of the single tree gives
+  /// all its leaf keys), in no particular order.
+  template <class F>
+  void forEachRoiKeyInAttention(F&& f) const;
+  /// Calls f(key, log_odds) for every observed voxel of the coarse map (dual
+  /// mode; nothing in single modes), without building the coarse tree.
+  template <class F>
+  void forEachCoarseVoxel(F&& f) const;
+
  private:
+  bool dual() const { return config_.mode == MapMode::Dual; }
   bool fineAnswers(const Eigen::Vector3d& point) const;
+  std::uint8_t attentionBits(const Eigen::Vector3d& center) const {
+    return attention_.contains(center) ? voxel_bits::kInAttention : 0;
+  }
+  std::uint8_t fineStaticBits(const Eigen::Vector3d& center) const;
+  std::uint8_t coarseStaticBits(const Eigen::Vector3d& center) const;
+  void insertDense(const LabeledCloud& cloud);
+  void insertTree(const LabeledCloud& cloud);
+  void invalidateTrees() { trees_current_ = false; }
+  void buildTrees() const;
+
+  template <class Visit>
+  bool walkFine(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const;
+  template <class Visit>
+  bool walkCoarse(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const;
+  template <class Visit>
+  bool walkTree(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const;
 
   AttentionRegion attention_;
   MapConfig config_;
-  std::unique_ptr<octomap::OcTree> coarse_;
-  std::unique_ptr<RoiOcTree> fine_;
+  OccupancyModel model_;
+  detail::KeyGrid fine_grid_, coarse_grid_;
+  DenseBox fine_dense_;       // dual mode
+  VoxelBlocks coarse_dense_;  // dual mode
+  // Single modes: the map. Dual mode: trees built from the dense blocks.
+  mutable std::unique_ptr<octomap::OcTree> coarse_;
+  mutable std::unique_ptr<RoiOcTree> fine_;
+  mutable bool trees_current_ = true;
 };
+
+template <class Visit>
+bool DualMap::walkFine(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const {
+  return detail::walkKeys(fine_grid_, ray, detail::WalkEnd::Interval, ta, tb,
+                          [&](const octomap::OcTreeKey& key, double t_enter) {
+                            const std::ptrdiff_t i = fine_dense_.index(key);
+                            const std::uint8_t bits =
+                                i != DenseBox::kOutside
+                                    ? fine_dense_.bits(static_cast<std::size_t>(i))
+                                    : attentionBits(fine_grid_.keyCenter(key));
+                            return visit(RayStep{key, t_enter, bits, true});
+                          });
+}
+
+template <class Visit>
+bool DualMap::walkCoarse(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const {
+  VoxelBlocks::Cursor cursor;
+  return detail::walkKeys(coarse_grid_, ray, detail::WalkEnd::Interval, ta, tb,
+                          [&](const octomap::OcTreeKey& key, double t_enter) {
+                            const std::ptrdiff_t i = coarse_dense_.find(key, cursor);
+                            const std::uint8_t bits =
+                                i != VoxelBlocks::kAbsent
+                                    ? coarse_dense_.bits(static_cast<std::size_t>(i))
+                                    : attentionBits(coarse_grid_.keyCenter(key));
+                            return visit(RayStep{key, t_enter, bits, false});
+                          });
+}
+
+template <class Visit>
+bool DualMap::walkTree(const detail::WalkRay& ray, double ta, double tb, Visit& visit) const {
+  const RoiOcTree& tree = *fine_;
+  return detail::walkKeys(tree, ray, detail::WalkEnd::Interval, ta, tb,
+                          [&](const octomap::OcTreeKey& key, double t_enter) {
+                            std::uint8_t bits = attentionBits(fine_grid_.keyCenter(key));
+                            if (const RoiOcTreeNode* node = tree.search(key)) {
+                              bits |=
+                                  voxel_bits::kObserved |
+                                  static_cast<std::uint8_t>(classifyLogOdds(node->getLogOdds()));
+                              if (node->isRoi()) bits |= voxel_bits::kRoi;
+                            }
+                            return visit(RayStep{key, t_enter, bits, true});
+                          });
+}
+
+template <class Visit>
+void DualMap::walkRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                      double max_length, Visit&& visit) const {
+  const double norm = direction.norm();
+  if (!(norm > 0) || !(max_length > 0) || !origin.allFinite()) return;
+  const detail::WalkRay ray = detail::makeRay(origin, direction / norm, max_length);
+  if (!dual()) {
+    walkTree(ray, 0.0, max_length, visit);
+    return;
+  }
+  const auto inside = detail::lineSphereInterval(ray.originVector(), ray.directionVector(),
+                                                 attention_.center, attention_.radius);
+  if (!inside || inside->second <= 0 || inside->first >= max_length) {
+    walkCoarse(ray, 0.0, max_length, visit);
+    return;
+  }
+  const double t0 = std::max(0.0, inside->first);
+  const double t1 = std::min(max_length, inside->second);
+  if (t0 > 0 && !walkCoarse(ray, 0.0, t0, visit)) return;
+  if (!walkFine(ray, t0, t1, visit)) return;
+  if (t1 < max_length) walkCoarse(ray, t1, max_length, visit);
+}
+
+template <class F>
+void DualMap::forEachRoiKeyInAttention(F&& f) const {
+  if (dual()) {
+    fine_dense_.forEachKey([&](const octomap::OcTreeKey& key, std::size_t i) {
+      const std::uint8_t b = fine_dense_.bits(i);
+      if ((b & voxel_bits::kRoi) != 0 && (b & voxel_bits::kInAttention) != 0) f(key);
+    });
+    return;
+  }
+  const RoiOcTree& tree = *fine_;
+  if (tree.getRoot() == nullptr) return;
+  const Eigen::Vector3d lo = attention_.center.array() - attention_.radius;
+  const Eigen::Vector3d hi = attention_.center.array() + attention_.radius;
+  const octomap::point3d min(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
+                             static_cast<float>(lo.z()));
+  const octomap::point3d max(static_cast<float>(hi.x()), static_cast<float>(hi.y()),
+                             static_cast<float>(hi.z()));
+  const unsigned depth = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs_bbx(min, max), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!it->isRoi()) continue;
+    const octomap::OcTreeKey base = it.getIndexKey();
+    const unsigned span = 1u << (depth - it.getDepth());
+    for (unsigned dx = 0; dx < span; ++dx)
+      for (unsigned dy = 0; dy < span; ++dy)
+        for (unsigned dz = 0; dz < span; ++dz) {
+          const octomap::OcTreeKey k(static_cast<octomap::key_type>(base[0] + dx),
+                                     static_cast<octomap::key_type>(base[1] + dy),
+                                     static_cast<octomap::key_type>(base[2] + dz));
+          if (attention_.contains(fine_grid_.keyCenter(k))) f(k);
+        }
+  }
+}
+
+template <class F>
+void DualMap::forEachCoarseVoxel(F&& f) const {
+  if (!dual()) return;
+  coarse_dense_.forEachKey([&](const octomap::OcTreeKey& key, std::size_t i) {
+    if (coarse_dense_.observed(i)) f(key, coarse_dense_.logOdds(i));
+  });
+}
 
 }  // namespace fvp

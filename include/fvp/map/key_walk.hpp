@@ -6,7 +6,8 @@
 // doubles), the same voxel borders, the same tie-breaking and the same
 // stopping rules. The dual map relies on this to update each tree exactly as
 // a plain OctoMap tree given the whole ray would be, while walking only its
-// own part of the ray. (Private header of the map module.)
+// own part of the ray. Header of the map module's cores (the dense map walks
+// its rays inline); not a stable API.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -20,6 +21,43 @@
 // clang-format on
 
 namespace fvp::detail {
+
+/// OctoMap's key arithmetic of a tree of `resolution` and depth 16, without
+/// the tree: the same float-free formulas as OcTreeBaseImpl's coordToKey,
+/// coordToKeyChecked and keyToCoord, so keys and centres are bit-identical.
+class KeyGrid {
+ public:
+  explicit KeyGrid(double resolution) : resolution_(resolution), factor_(1.0 / resolution) {}
+
+  double getResolution() const { return resolution_; }
+  octomap::key_type coordToKey(double c) const {
+    return static_cast<octomap::key_type>(static_cast<int>(std::floor(factor_ * c)) + kMaxVal);
+  }
+  bool coordToKeyChecked(double c, octomap::key_type& key) const {
+    const int scaled = static_cast<int>(std::floor(factor_ * c)) + kMaxVal;
+    if (scaled < 0 || static_cast<unsigned>(scaled) >= 2u * kMaxVal) return false;
+    key = static_cast<octomap::key_type>(scaled);
+    return true;
+  }
+  bool coordToKeyChecked(double x, double y, double z, octomap::OcTreeKey& key) const {
+    return coordToKeyChecked(x, key[0]) && coordToKeyChecked(y, key[1]) &&
+           coordToKeyChecked(z, key[2]);
+  }
+  bool coordToKeyChecked(const octomap::point3d& p, octomap::OcTreeKey& key) const {
+    return coordToKeyChecked(p.x(), p.y(), p.z(), key);
+  }
+  double keyToCoord(octomap::key_type key) const {
+    return (static_cast<double>(static_cast<int>(key) - kMaxVal) + 0.5) * resolution_;
+  }
+  Eigen::Vector3d keyCenter(const octomap::OcTreeKey& key) const {
+    return {keyToCoord(key[0]), keyToCoord(key[1]), keyToCoord(key[2])};
+  }
+
+ private:
+  static constexpr int kMaxVal = 32768;  // OctoMap's tree_max_val at depth 16
+  double resolution_;
+  double factor_;
+};
 
 struct WalkRay {
   double origin[3];
