@@ -136,7 +136,7 @@ void markEndpoint(const detail::KeyGrid& grid, const octomap::point3d& end, bool
   octomap::OcTreeKey key;
   if (!grid.coordToKeyChecked(end, key)) return;
   const std::ptrdiff_t v = lookup(key);
-  if (v < 0 || (voxels.bits(static_cast<std::size_t>(v)) & voxel_bits::kOwned) == 0) return;
+  if (v < 0) return;
   voxels.mark(static_cast<std::size_t>(v),
               roi ? VoxelArrays::kMarkHit | VoxelArrays::kMarkRoi : VoxelArrays::kMarkHit);
 }

@@ -69,19 +69,20 @@ class VoxelArrays {
     refresh(i);
   }
 
-  /// Records one of the scan's updates (OR of the marks).
-  void mark(std::size_t i, std::uint8_t what) {
-    if (marks_[i] == 0) touched_.push_back(static_cast<std::uint32_t>(i));
-    marks_[i] |= what;
-  }
+  /// Records one of the scan's updates (OR of the marks). Voxels the map does
+  /// not own may be marked: applyMarks skips them, which keeps this one store.
+  void mark(std::size_t i, std::uint8_t what) { marks_[i] |= what; }
 
-  /// Applies the scan's updates as OctoMap's insertPointCloud does: a hit
-  /// wins over free space; `endpoint_roi` selects the ROI octree's endpoint
-  /// update (occupancy +hit without the early abort, ROI +hit or +miss).
+  /// Applies the scan's updates to the owned voxels as OctoMap's
+  /// insertPointCloud does: a hit wins over free space. With ROI values (the
+  /// ROI octree) a hit is its endpoint update: occupancy +hit without the
+  /// early abort, ROI +hit or +miss.
   void applyMarks(const OccupancyModel& model) {
-    for (std::uint32_t i : touched_) {
+    for (std::size_t i = 0; i < marks_.size(); ++i) {
       const std::uint8_t m = marks_[i];
+      if (m == 0) continue;
       marks_[i] = 0;
+      if ((bits_[i] & voxel_bits::kOwned) == 0) continue;
       const bool was_observed = observed(i);
       if ((m & kMarkHit) == 0) {
         log_odds_[i] = model.update(was_observed, log_odds_[i], model.miss);
@@ -95,7 +96,6 @@ class VoxelArrays {
       }
       refresh(i);
     }
-    touched_.clear();
   }
 
  protected:
@@ -122,7 +122,6 @@ class VoxelArrays {
   std::vector<float> roi_log_odds_;
   std::vector<std::uint8_t> bits_;
   std::vector<std::uint8_t> marks_;
-  std::vector<std::uint32_t> touched_;
 };
 
 /// A dense box of keys [lo, lo + extent) of one resolution (the fine map).
@@ -203,12 +202,7 @@ class VoxelBlocks : public VoxelArrays {
   std::size_t touch(const octomap::OcTreeKey& key, Cursor& cursor, const detail::KeyGrid& grid,
                     StaticBits&& static_bits) {
     const std::uint64_t block = blockOf(key);
-    if (block != cursor.block) {
-      cursor.block = block;
-      auto [it, fresh] = index_.try_emplace(block, size());
-      if (fresh) allocate(key, grid, static_bits);
-      cursor.base = static_cast<std::ptrdiff_t>(it->second);
-    }
+    if (block != cursor.block) enter(key, block, cursor, grid, static_bits);
     return static_cast<std::size_t>(cursor.base) + local(key);
   }
 
@@ -236,6 +230,15 @@ class VoxelBlocks : public VoxelArrays {
   static std::size_t local(const octomap::OcTreeKey& key) {
     constexpr unsigned m = kSide - 1;
     return ((key[0] & m) << (2 * kBits)) | ((key[1] & m) << kBits) | (key[2] & m);
+  }
+  template <class StaticBits>
+  __attribute__((noinline)) void enter(const octomap::OcTreeKey& key, std::uint64_t block,
+                                       Cursor& cursor, const detail::KeyGrid& grid,
+                                       StaticBits& static_bits) {
+    cursor.block = block;
+    auto [it, fresh] = index_.try_emplace(block, size());
+    if (fresh) allocate(key, grid, static_bits);
+    cursor.base = static_cast<std::ptrdiff_t>(it->second);
   }
   template <class StaticBits>
   void allocate(const octomap::OcTreeKey& key, const detail::KeyGrid& grid,

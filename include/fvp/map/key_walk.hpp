@@ -147,24 +147,41 @@ bool walkKeys(const Tree& tree, const WalkRay& ray, WalkEnd mode, double ta, dou
   }
   if (!visit(key, ta > 0 ? ta : 0.0)) return false;
 
-  constexpr unsigned last_key = 0xFFFF;  // keys are 16 bits
+  // The loop keeps the DDA state in scalars (registers, not indexed arrays):
+  // this walk is the inner loop of scan integration and information gain.
+  int kx = key[0], ky = key[1], kz = key[2];
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const int ex = key_end[0], ey = key_end[1], ez = key_end[2];
+  const auto leaves_tree = [](int k) { return static_cast<unsigned>(k) > 0xFFFFu; };  // 16 bits
   while (true) {
-    unsigned dim;
-    if (t_max[0] < t_max[1]) {
-      dim = t_max[0] < t_max[2] ? 0 : 2;
+    double t_enter;
+    if (tx < ty && tx < tz) {  // OctoMap's tie-breaking: z, then y, on equal t
+      t_enter = tx;
+      kx += step[0];
+      tx += t_delta[0];
+      if (leaves_tree(kx)) return true;
+    } else if (!(tx < ty) && ty < tz) {
+      t_enter = ty;
+      ky += step[1];
+      ty += t_delta[1];
+      if (leaves_tree(ky)) return true;
     } else {
-      dim = t_max[1] < t_max[2] ? 1 : 2;
+      t_enter = tz;
+      kz += step[2];
+      tz += t_delta[2];
+      if (leaves_tree(kz)) return true;
     }
-    const double t_enter = t_max[dim];
-    if (step[dim] < 0 ? key[dim] == 0 : key[dim] >= last_key) return true;  // leaves the tree
-    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
-    t_max[dim] += t_delta[dim];
     if (scan) {
-      if (key == key_end) return true;
-      if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > ray.length) return true;
+      if (kx == ex && ky == ey && kz == ez) return true;
+      if (std::min(std::min(tx, ty), tz) > ray.length) return true;
     }
     if (t_enter > tb) return true;
-    if (!visit(key, t_enter)) return false;
+    if (!visit(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
+                                  static_cast<octomap::key_type>(ky),
+                                  static_cast<octomap::key_type>(kz)),
+               t_enter)) {
+      return false;
+    }
   }
 }
 
