@@ -76,21 +76,15 @@ OccupancyModel occupancyModel(const MapConfig& config) {
   return m;
 }
 
-double singleResolution(const MapConfig& config) {
+/// The resolution of the ROI octree: the fine map, or the single tree.
+double roiResolution(const MapConfig& config) {
   return config.mode == MapMode::SingleCoarse ? config.coarse_resolution : config.fine_resolution;
 }
 
 /// Calls f(key) for every leaf-resolution key under a (possibly pruned) leaf.
 template <class Iterator, class F>
 void forEachLeafKey(const Iterator& it, unsigned tree_depth, F&& f) {
-  const octomap::OcTreeKey base = it.getIndexKey();
-  const unsigned span = 1u << (tree_depth - it.getDepth());
-  for (unsigned dx = 0; dx < span; ++dx)
-    for (unsigned dy = 0; dy < span; ++dy)
-      for (unsigned dz = 0; dz < span; ++dz)
-        f(octomap::OcTreeKey(static_cast<octomap::key_type>(base[0] + dx),
-                             static_cast<octomap::key_type>(base[1] + dy),
-                             static_cast<octomap::key_type>(base[2] + dz)));
+  detail::forEachKeyInCube(it.getIndexKey(), 1u << (tree_depth - it.getDepth()), f);
 }
 
 }  // namespace
@@ -98,12 +92,12 @@ void forEachLeafKey(const Iterator& it, unsigned tree_depth, F&& f) {
 DualMap::DualMap(const AttentionRegion& attention, const MapConfig& config)
     : attention_(attention),
       config_(config),
-      fine_grid_(config.mode == MapMode::Dual ? config.fine_resolution : singleResolution(config)),
+      fine_grid_(roiResolution(config)),
       coarse_grid_(config.coarse_resolution) {
   checkConfig(config_, attention_);
   model_ = occupancyModel(config_);
   if (!dual()) {
-    fine_ = std::make_unique<RoiOcTree>(singleResolution(config_));
+    fine_ = std::make_unique<RoiOcTree>(roiResolution(config_));
     applySensorModel(*fine_, config_);
     fine_->setRoiProbHit(config_.roi_prob_hit);
     fine_->setRoiProbMiss(config_.roi_prob_miss);
@@ -119,8 +113,8 @@ DualMap::DualMap(const AttentionRegion& attention, const MapConfig& config)
     throw Error("map: the Attention Region lies outside the map bounds");
   }
   for (int i = 0; i < 3; ++i) {
-    key_lo[i] = static_cast<octomap::key_type>(key_lo[i] - 1);
-    key_hi[i] = static_cast<octomap::key_type>(key_hi[i] + 1);
+    if (key_lo[i] > 0) --key_lo[i];
+    if (key_hi[i] < 0xFFFF) ++key_hi[i];
   }
   fine_dense_ = DenseBox(fine_grid_, key_lo, key_hi,
                          [&](const Eigen::Vector3d& c) { return fineStaticBits(c); });
@@ -153,8 +147,7 @@ void DualMap::setTrees(std::unique_ptr<octomap::OcTree> coarse, std::unique_ptr<
   if (!fine || dual() != static_cast<bool>(coarse)) {
     throw Error(std::string("map: the trees do not match map mode ") + mapModeName(config_.mode));
   }
-  const double fine_resolution = dual() ? config_.fine_resolution : singleResolution(config_);
-  if (std::abs(fine->getResolution() - fine_resolution) > 1e-9 ||
+  if (std::abs(fine->getResolution() - roiResolution(config_)) > 1e-9 ||
       (dual() && std::abs(coarse->getResolution() - config_.coarse_resolution) > 1e-9)) {
     throw Error("map: tree resolutions do not match the map config");
   }

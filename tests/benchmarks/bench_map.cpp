@@ -27,6 +27,8 @@
 #include <optional>
 #include <vector>
 
+#include "../map/test_scenes.hpp"
+
 namespace fvp {
 namespace {
 
@@ -160,25 +162,12 @@ MapConfig configFor(MapMode mode) {
   return config;
 }
 
-octomap::Pointcloud toOctomap(const LabeledCloud& cloud) {
-  octomap::Pointcloud out;
-  for (const Eigen::Vector3d& p : cloud.points) {
-    out.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-  }
-  return out;
-}
-
-octomap::point3d toPoint(const Eigen::Vector3d& p) {
-  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                          static_cast<float>(p.z()));
-}
-
 constexpr double kFine = 0.003;
 
 std::unique_ptr<octomap::OcTree> plainFineTree(const octomap::Pointcloud& points,
                                                const Eigen::Vector3d& origin) {
   auto tree = std::make_unique<octomap::OcTree>(kFine);
-  tree->insertPointCloud(points, toPoint(origin), configFor(MapMode::SingleFine).max_range);
+  tree->insertPointCloud(points, test::toOctomap(origin), configFor(MapMode::SingleFine).max_range);
   return tree;
 }
 
@@ -194,7 +183,7 @@ ViewpointGain plainGain(const octomap::OcTree& tree, const AttentionRegion& regi
   double attention_sum = 0, unknown_sum = 0;
   for (const Eigen::Vector3d& r : rays) {
     const Eigen::Vector3d end = origin + max_range * (pose.linear() * r).normalized();
-    if (!tree.computeRayKeys(toPoint(origin), toPoint(end), keys)) continue;
+    if (!tree.computeRayKeys(test::toOctomap(origin), test::toOctomap(end), keys)) continue;
     std::size_t n = 0, unknown = 0, attention = 0, unknown_attention = 0;
     for (const octomap::OcTreeKey& key : keys) {
       const octomap::OcTreeNode* node = tree.search(key);
@@ -220,7 +209,7 @@ ViewpointGain plainGain(const octomap::OcTree& tree, const AttentionRegion& regi
 
 void BM_IntegrateFramePlainOctoMap(benchmark::State& state) {
   const LabeledCloud& cloud = frame();
-  const octomap::Pointcloud points = toOctomap(cloud);
+  const octomap::Pointcloud points = test::toOctomap(cloud);
   for (auto _ : state) {
     const auto tree = plainFineTree(points, cloud.origin);
     benchmark::DoNotOptimize(tree->size());
@@ -269,7 +258,7 @@ void reportGain(benchmark::State& state, const ViewpointGain& gain) {
 
 void BM_EvaluateViewpointPlainOctoMap(benchmark::State& state) {
   const LabeledCloud& cloud = frame();
-  const auto tree = plainFineTree(toOctomap(cloud), cloud.origin);
+  const auto tree = plainFineTree(test::toOctomap(cloud), cloud.origin);
   const std::vector<Eigen::Vector3d> rays =
       cameraRayGrid(StereoCamera::fieldDefault(), GainConfig{});
   const Pose candidate = candidatePose();

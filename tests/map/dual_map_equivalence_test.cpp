@@ -24,19 +24,6 @@
 namespace fvp {
 namespace {
 
-octomap::Pointcloud toOctomap(const LabeledCloud& cloud) {
-  octomap::Pointcloud out;
-  for (const Eigen::Vector3d& p : cloud.points) {
-    out.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-  }
-  return out;
-}
-
-octomap::point3d toPoint(const Eigen::Vector3d& p) {
-  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                          static_cast<float>(p.z()));
-}
-
 VoxelState plainState(const octomap::OcTree& tree, const octomap::OcTreeKey& key) {
   const octomap::OcTreeNode* node = tree.search(key);
   return node ? classifyLogOdds(node->getLogOdds()) : VoxelState::Unknown;
@@ -89,7 +76,7 @@ std::unique_ptr<octomap::OcTree> plainTree(const Scene& scene, double resolution
                                            double max_range) {
   auto tree = std::make_unique<octomap::OcTree>(resolution);
   for (const LabeledCloud& scan : scene.scans) {
-    tree->insertPointCloud(toOctomap(scan), toPoint(scan.origin), max_range);
+    tree->insertPointCloud(test::toOctomap(scan), test::toOctomap(scan.origin), max_range);
   }
   return tree;
 }
@@ -101,10 +88,11 @@ std::unique_ptr<RoiOcTree> plainRoiTree(const Scene& scene, double resolution, d
   auto tree = std::make_unique<RoiOcTree>(resolution);
   for (const LabeledCloud& scan : scene.scans) {
     octomap::KeySet free, occupied;
-    tree->computeUpdate(toOctomap(scan), toPoint(scan.origin), free, occupied, max_range);
+    tree->computeUpdate(test::toOctomap(scan), test::toOctomap(scan.origin), free, occupied,
+                        max_range);
     octomap::KeySet roi;
     for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      if (scan.roi[i] != 0) roi.insert(tree->coordToKey(toPoint(scan.points[i])));
+      if (scan.roi[i] != 0) roi.insert(tree->coordToKey(test::toOctomap(scan.points[i])));
     }
     for (const octomap::OcTreeKey& key : free) tree->updateNode(key, false);
     for (const octomap::OcTreeKey& key : occupied) tree->integrateEndpoint(key, roi.count(key) > 0);

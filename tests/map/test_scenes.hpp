@@ -1,12 +1,26 @@
 #pragma once
 // Small random scans around an Attention Region, shared by the map tests.
 
+#include <octomap/Pointcloud.h>
+
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/map/labeled_cloud.hpp>
 
 namespace fvp::test {
+
+inline octomap::point3d toOctomap(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z()));
+}
+
+/// The points of a scan as OctoMap's point cloud (float), for insertPointCloud.
+inline octomap::Pointcloud toOctomap(const LabeledCloud& cloud) {
+  octomap::Pointcloud out;
+  for (const Eigen::Vector3d& p : cloud.points) out.push_back(toOctomap(p));
+  return out;
+}
 
 /// A scan from `origin`: rays toward random points near the sphere (some end
 /// inside it, some just past its surface, some beyond `far` metres so that a

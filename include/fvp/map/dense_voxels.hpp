@@ -210,15 +210,9 @@ class VoxelBlocks : public VoxelArrays {
   template <class F>
   void forEachKey(F&& f) const {
     for (std::size_t b = 0; b < origins_.size(); ++b) {
-      const octomap::OcTreeKey& o = origins_[b];
-      std::size_t i = b * kBlockVoxels;
-      for (unsigned x = 0; x < kSide; ++x)
-        for (unsigned y = 0; y < kSide; ++y)
-          for (unsigned z = 0; z < kSide; ++z, ++i)
-            f(octomap::OcTreeKey(static_cast<octomap::key_type>(o[0] + x),
-                                 static_cast<octomap::key_type>(o[1] + y),
-                                 static_cast<octomap::key_type>(o[2] + z)),
-              i);
+      detail::forEachKeyInCube(origins_[b], kSide, [&](const octomap::OcTreeKey& key) {
+        f(key, b * kBlockVoxels + local(key));
+      });
     }
   }
 
@@ -250,14 +244,9 @@ class VoxelBlocks : public VoxelArrays {
     const std::size_t base = size();
     origins_.push_back(origin);
     grow(kBlockVoxels, false);
-    for (unsigned x = 0; x < kSide; ++x)
-      for (unsigned y = 0; y < kSide; ++y)
-        for (unsigned z = 0; z < kSide; ++z) {
-          const octomap::OcTreeKey k(static_cast<octomap::key_type>(origin[0] + x),
-                                     static_cast<octomap::key_type>(origin[1] + y),
-                                     static_cast<octomap::key_type>(origin[2] + z));
-          setStaticBits(base + local(k), static_bits(grid.keyCenter(k)));
-        }
+    detail::forEachKeyInCube(origin, kSide, [&](const octomap::OcTreeKey& k) {
+      setStaticBits(base + local(k), static_bits(grid.keyCenter(k)));
+    });
   }
 
   std::unordered_map<std::uint64_t, std::size_t> index_;

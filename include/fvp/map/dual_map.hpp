@@ -152,8 +152,8 @@ class DualMap {
   /// dropped (the dual map never makes them).
   void setTrees(std::unique_ptr<octomap::OcTree> coarse, std::unique_ptr<RoiOcTree> fine);
 
-  /// Occupancy class of the ROI map's voxel at a leaf key (the fine map in
-  /// dual mode, whichever part of the sphere it is in; the single tree).
+  /// Occupancy class of the ROI map's voxel at a leaf key: the single tree,
+  /// or in dual mode the fine map (unknown outside the Attention Region's cube).
   VoxelState roiMapState(const octomap::OcTreeKey& key) const;
   /// Calls f(key) for the leaf keys of the ROI map's ROI voxels whose centre is
   /// inside the Attention Region (a pruned ROI leaf of the single tree gives
@@ -283,16 +283,11 @@ void DualMap::forEachRoiKeyInAttention(F&& f) const {
   const unsigned depth = tree.getTreeDepth();
   for (auto it = tree.begin_leafs_bbx(min, max), end = tree.end_leafs_bbx(); it != end; ++it) {
     if (!it->isRoi()) continue;
-    const octomap::OcTreeKey base = it.getIndexKey();
-    const unsigned span = 1u << (depth - it.getDepth());
-    for (unsigned dx = 0; dx < span; ++dx)
-      for (unsigned dy = 0; dy < span; ++dy)
-        for (unsigned dz = 0; dz < span; ++dz) {
-          const octomap::OcTreeKey k(static_cast<octomap::key_type>(base[0] + dx),
-                                     static_cast<octomap::key_type>(base[1] + dy),
-                                     static_cast<octomap::key_type>(base[2] + dz));
-          if (attention_.contains(fine_grid_.keyCenter(k))) f(k);
-        }
+    // A pruned leaf stands for all the leaf-resolution voxels under it.
+    detail::forEachKeyInCube(it.getIndexKey(), 1u << (depth - it.getDepth()),
+                             [&](const octomap::OcTreeKey& k) {
+                               if (attention_.contains(fine_grid_.keyCenter(k))) f(k);
+                             });
   }
 }
 

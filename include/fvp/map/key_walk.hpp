@@ -59,6 +59,17 @@ class KeyGrid {
   double factor_;
 };
 
+/// Calls f(key) for the keys of the cube [origin, origin + side)^3, z fastest.
+template <class F>
+void forEachKeyInCube(const octomap::OcTreeKey& origin, unsigned side, F&& f) {
+  for (unsigned x = 0; x < side; ++x)
+    for (unsigned y = 0; y < side; ++y)
+      for (unsigned z = 0; z < side; ++z)
+        f(octomap::OcTreeKey(static_cast<octomap::key_type>(origin[0] + x),
+                             static_cast<octomap::key_type>(origin[1] + y),
+                             static_cast<octomap::key_type>(origin[2] + z)));
+}
+
 struct WalkRay {
   double origin[3];
   double end[3];
