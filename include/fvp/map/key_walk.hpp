@@ -6,7 +6,8 @@
 // doubles), the same voxel borders, the same tie-breaking and the same
 // stopping rules. The dual map relies on this to update each tree exactly as
 // a plain OctoMap tree given the whole ray would be, while walking only its
-// own part of the ray. (Private header of the map module.)
+// own part of the ray. Header of the map module's cores (the dense map walks
+// its rays inline); not a stable API.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -20,6 +21,54 @@
 // clang-format on
 
 namespace fvp::detail {
+
+/// OctoMap's key arithmetic of a tree of `resolution` and depth 16, without
+/// the tree: the same float-free formulas as OcTreeBaseImpl's coordToKey,
+/// coordToKeyChecked and keyToCoord, so keys and centres are bit-identical.
+class KeyGrid {
+ public:
+  explicit KeyGrid(double resolution) : resolution_(resolution), factor_(1.0 / resolution) {}
+
+  double getResolution() const { return resolution_; }
+  octomap::key_type coordToKey(double c) const {
+    return static_cast<octomap::key_type>(static_cast<int>(std::floor(factor_ * c)) + kMaxVal);
+  }
+  bool coordToKeyChecked(double c, octomap::key_type& key) const {
+    const int scaled = static_cast<int>(std::floor(factor_ * c)) + kMaxVal;
+    if (scaled < 0 || static_cast<unsigned>(scaled) >= 2u * kMaxVal) return false;
+    key = static_cast<octomap::key_type>(scaled);
+    return true;
+  }
+  bool coordToKeyChecked(double x, double y, double z, octomap::OcTreeKey& key) const {
+    return coordToKeyChecked(x, key[0]) && coordToKeyChecked(y, key[1]) &&
+           coordToKeyChecked(z, key[2]);
+  }
+  bool coordToKeyChecked(const octomap::point3d& p, octomap::OcTreeKey& key) const {
+    return coordToKeyChecked(p.x(), p.y(), p.z(), key);
+  }
+  double keyToCoord(octomap::key_type key) const {
+    return (static_cast<double>(static_cast<int>(key) - kMaxVal) + 0.5) * resolution_;
+  }
+  Eigen::Vector3d keyCenter(const octomap::OcTreeKey& key) const {
+    return {keyToCoord(key[0]), keyToCoord(key[1]), keyToCoord(key[2])};
+  }
+
+ private:
+  static constexpr int kMaxVal = 32768;  // OctoMap's tree_max_val at depth 16
+  double resolution_;
+  double factor_;
+};
+
+/// Calls f(key) for the keys of the cube [origin, origin + side)^3, z fastest.
+template <class F>
+void forEachKeyInCube(const octomap::OcTreeKey& origin, unsigned side, F&& f) {
+  for (unsigned x = 0; x < side; ++x)
+    for (unsigned y = 0; y < side; ++y)
+      for (unsigned z = 0; z < side; ++z)
+        f(octomap::OcTreeKey(static_cast<octomap::key_type>(origin[0] + x),
+                             static_cast<octomap::key_type>(origin[1] + y),
+                             static_cast<octomap::key_type>(origin[2] + z)));
+}
 
 struct WalkRay {
   double origin[3];
@@ -109,24 +158,41 @@ bool walkKeys(const Tree& tree, const WalkRay& ray, WalkEnd mode, double ta, dou
   }
   if (!visit(key, ta > 0 ? ta : 0.0)) return false;
 
-  constexpr unsigned last_key = 0xFFFF;  // keys are 16 bits
+  // The loop keeps the DDA state in scalars (registers, not indexed arrays):
+  // this walk is the inner loop of scan integration and information gain.
+  int kx = key[0], ky = key[1], kz = key[2];
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const int ex = key_end[0], ey = key_end[1], ez = key_end[2];
+  const auto leaves_tree = [](int k) { return static_cast<unsigned>(k) > 0xFFFFu; };  // 16 bits
   while (true) {
-    unsigned dim;
-    if (t_max[0] < t_max[1]) {
-      dim = t_max[0] < t_max[2] ? 0 : 2;
+    double t_enter;
+    if (tx < ty && tx < tz) {  // OctoMap's tie-breaking: z, then y, on equal t
+      t_enter = tx;
+      kx += step[0];
+      tx += t_delta[0];
+      if (leaves_tree(kx)) return true;
+    } else if (!(tx < ty) && ty < tz) {
+      t_enter = ty;
+      ky += step[1];
+      ty += t_delta[1];
+      if (leaves_tree(ky)) return true;
     } else {
-      dim = t_max[1] < t_max[2] ? 1 : 2;
+      t_enter = tz;
+      kz += step[2];
+      tz += t_delta[2];
+      if (leaves_tree(kz)) return true;
     }
-    const double t_enter = t_max[dim];
-    if (step[dim] < 0 ? key[dim] == 0 : key[dim] >= last_key) return true;  // leaves the tree
-    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
-    t_max[dim] += t_delta[dim];
     if (scan) {
-      if (key == key_end) return true;
-      if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > ray.length) return true;
+      if (kx == ex && ky == ey && kz == ez) return true;
+      if (std::min(std::min(tx, ty), tz) > ray.length) return true;
     }
     if (t_enter > tb) return true;
-    if (!visit(key, t_enter)) return false;
+    if (!visit(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
+                                  static_cast<octomap::key_type>(ky),
+                                  static_cast<octomap::key_type>(kz)),
+               t_enter)) {
+      return false;
+    }
   }
 }
 
