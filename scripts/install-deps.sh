@@ -12,6 +12,8 @@ packages=(
   # OMPL's CMake config needs these Boost libraries too.
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev libboost-graph-dev
   libceres-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # The fuzz preset: clang with libFuzzer (scripts/fuzz.sh).
+  clang libfuzzer-14-dev
 )
 
 missing=()

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <fvp/core/error.hpp>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace fvp::cli {
@@ -79,20 +80,36 @@ std::string Args::get(const std::string& name) const {
 
 double Args::number(const std::string& name) const {
   const std::string text = get(name);
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0')
-    throw UsageError("--" + name + " wants a number, not '" + text + "'");
+  const auto value = parseFinite(text);
+  if (!value) throw UsageError("--" + name + " wants a finite number, not '" + text + "'");
+  return *value;
+}
+
+double Args::number(const std::string& name, const Range& range) const {
+  const double value = number(name);
+  if (!range.contains(value))
+    throw UsageError("--" + name + " must be " + range.describe() + ", not '" + get(name) + "'");
   return value;
 }
 
 long Args::integer(const std::string& name) const {
+  return integer(name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+}
+
+long Args::integer(const std::string& name, long lo, long hi) const {
   const std::string text = get(name);
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0')
+  if (!parseInteger(text, std::numeric_limits<long long>::min(),
+                    std::numeric_limits<long long>::max()))
     throw UsageError("--" + name + " wants an integer, not '" + text + "'");
-  return value;
+  const auto value = parseInteger(text, lo, hi);
+  if (!value)
+    throw UsageError("--" + name + " must be in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], not '" + text + "'");
+  return static_cast<long>(*value);
+}
+
+long Args::seed(const std::string& name) const {
+  return integer(name, 0, std::numeric_limits<long>::max());
 }
 
 std::string Args::help() const {
@@ -133,6 +150,8 @@ int forEachFolder(const std::string& program, const std::vector<std::string>& fo
     if (total > 1) std::cerr << "[" << i + 1 << "/" << total << "] " << folders[i] << "\n";
     try {
       process(folders[i]);
+    } catch (const UsageError&) {
+      throw;  // bad flags fail every folder alike: exit 2, not a per-folder failure
     } catch (const std::exception& e) {
       std::cerr << program << ": " << e.what() << "\n";
       ++failed;

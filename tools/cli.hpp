@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <fvp/core/checked_number.hpp>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -34,8 +35,16 @@ class Args {
 
   bool has(const std::string& name) const;  // flag given, or option given/defaulted
   std::string get(const std::string& name) const;
+  /// A finite number; UsageError (exit 2) for "nan", "inf", "1e999", "1x".
   double number(const std::string& name) const;
+  /// A finite number in `range`; UsageError naming the flag, range and value.
+  double number(const std::string& name, const Range& range) const;
+  /// An integer that fits an int; UsageError when it does not parse or overflows.
   long integer(const std::string& name) const;
+  /// An integer in [lo, hi].
+  long integer(const std::string& name, long lo, long hi) const;
+  /// A random seed: an integer in [0, 2^63).
+  long seed(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
   const std::string& program() const { return program_; }
   std::string help() const;
@@ -54,6 +63,17 @@ class Args {
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
 };
+
+/// Runs `check` (an options struct's validate()), turning its fvp::Error into
+/// a UsageError: options that came from flags are bad usage (exit 2).
+template <class Check>
+void asUsage(Check&& check) {
+  try {
+    check();
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
 
 /// Runs a tool's body: returns its exit code, or prints "<program>: <error>"
 /// and returns 1 for fvp::Error (bad input) and 2 for UsageError.

@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
     args.parse(argc, argv);
     fvp::SizingOptions options;
     fvp::cli::readCentroidOptions(args, options.centroids);
-    options.association.tau = args.number("tau");
-    options.association.min_cluster = static_cast<int>(args.integer("min-views"));
+    options.association.tau = args.number("tau", fvp::Range::positive(1));
+    options.association.min_cluster = static_cast<int>(args.integer("min-views", 1, 100000));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
     const auto& folders = args.positional();

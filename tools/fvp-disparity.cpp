@@ -10,7 +10,8 @@
 namespace {
 
 fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args, const fvp::StereoCamera& camera) {
-  fvp::SgbmOptions o = fvp::sgbmOptionsFor(camera, args.number("max-depth"));
+  fvp::SgbmOptions o =
+      fvp::sgbmOptionsFor(camera, args.number("max-depth", fvp::Range::positive(1000)));
   if (args.get("min-disparity") != "auto")
     o.min_disparity = static_cast<int>(args.integer("min-disparity"));
   o.num_disparities = static_cast<int>(args.integer("num-disparities"));
@@ -21,9 +22,10 @@ fvp::SgbmOptions sgbmOptions(const fvp::cli::Args& args, const fvp::StereoCamera
   o.speckle_window = static_cast<int>(args.integer("speckle-window"));
   o.speckle_range = static_cast<int>(args.integer("speckle-range"));
   o.disp12_max_diff = static_cast<int>(args.integer("disp12-max-diff"));
-  o.mode = fvp::sgbmModeFromName(args.get("mode"));
+  fvp::cli::asUsage([&] { o.mode = fvp::sgbmModeFromName(args.get("mode")); });
   o.pad_left = args.integer("pad-left") != 0;
   o.min_brightness = args.number("min-brightness");
+  fvp::cli::asUsage([&] { o.validate(); });
   return o;
 }
 
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
         .option("pad-left", "1", "1: pad images so the leftmost columns get disparities too")
         .flag("missing-only", "skip frames that already have a disparity map");
     args.parse(argc, argv);
+    sgbmOptions(args, fvp::StereoCamera::fieldDefault());  // bad flags: exit 2 before any folder
     return fvp::cli::forEachFolder("fvp-disparity", args.positional(),
                                    [&](const auto& root) { process(root, args); });
   });

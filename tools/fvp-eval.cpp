@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
         .flag("list", "also print each true fruitlet with its sized match");
     args.parse(argc, argv);
     fvp::MatchOptions match;
-    match.gate = args.number("gate");
+    match.gate = args.number("gate", fvp::Range::positive(1));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
     const std::optional<fvp::GroundTruth> shared_truth =

@@ -25,10 +25,10 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
   ExperimentOptions options = preset(args.get("preset"));
   if (args.has("methods")) options.methods = splitList(args.get("methods"));
   if (args.has("topologies")) options.topologies = splitList(args.get("topologies"));
-  if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials"));
-  if (args.has("budget")) options.budget_s = args.number("budget");
-  if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs"));
-  options.seed = static_cast<std::uint64_t>(args.integer("seed"));
+  if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials", 1, 100000));
+  if (args.has("budget")) options.budget_s = args.number("budget", fvp::Range::nonNegative(86400));
+  if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs", 1, 1024));
+  options.seed = static_cast<std::uint64_t>(args.seed("seed"));
   options.compute_time = args.get("compute-time");
   options.keep_frames = args.has("keep-frames");
   if (options.trials < 1 || options.jobs < 1 || !(options.budget_s > 0))
@@ -63,7 +63,7 @@ std::vector<std::string> childArguments(const Trial& trial, const std::filesyste
 
 void runOneTrial(const fvp::cli::Args& args) {
   ExperimentOptions options = preset("quick");
-  options.budget_s = args.number("budget");
+  options.budget_s = args.number("budget", fvp::Range::nonNegative(86400));
   options.compute_time = args.get("compute-time");
   Trial trial{args.get("method"), args.get("topology"), args.get("foliage"),
               static_cast<int>(args.integer("index")),

@@ -6,6 +6,7 @@
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/map/dual_map.hpp>
 #include <fvp/map/frontiers.hpp>
+#include <fvp/map/map_bounds.hpp>
 #include <fvp/map/map_files.hpp>
 #include <fvp/perception/point_cloud.hpp>
 #include <iostream>
@@ -33,13 +34,13 @@ Settings settings(const fvp::cli::Args& args) {
   } catch (const fvp::Error& e) {
     throw fvp::cli::UsageError(e.what());
   }
-  s.map.coarse_resolution = args.number("coarse-resolution");
-  s.map.fine_resolution = args.number("fine-resolution");
-  s.map.max_range = args.number("max-range");
+  s.map.coarse_resolution = args.number("coarse-resolution", fvp::mapResolutionRange());
+  s.map.fine_resolution = args.number("fine-resolution", fvp::mapResolutionRange());
+  s.map.max_range = args.number("max-range", fvp::Range::closed(-1e9, 1e6));
   if (!(s.map.coarse_resolution > 0) || !(s.map.fine_resolution > 0))
     throw fvp::cli::UsageError("resolutions must be positive");
   s.cloud.max_range = s.map.max_range > 0 ? s.map.max_range : 1e9;
-  s.cloud.stride = static_cast<int>(args.integer("stride"));
+  s.cloud.stride = static_cast<int>(args.integer("stride", 1, 10000));
   if (s.cloud.stride < 1) throw fvp::cli::UsageError("--stride must be >= 1");
   if (args.has("attention")) s.attention = args.get("attention");
   if (args.has("out")) s.out = args.get("out");
@@ -61,7 +62,9 @@ void process(const fs::path& root, const Settings& s) {
   const std::vector<fvp::FrameId> frames = capture.frames(fvp::Stream::Disparity);
   if (frames.empty())
     throw fvp::Error(capture.file("disparities"), "no disparity maps (run fvp-disparity first)");
-  fvp::DualMap map(region, s.map);
+  const fs::path region_file =
+      s.attention.empty() ? capture.file("attention.yaml") : fs::path(s.attention);
+  fvp::DualMap map = fvp::withFile(region_file, [&] { return fvp::DualMap(region, s.map); });
   std::size_t points = 0, roi_points = 0;
   for (const fvp::FrameId id : frames) {
     fvp::LabeledCloud cloud = toLabeledCloud(fvp::cloudFromFrame(capture, id, s.cloud));

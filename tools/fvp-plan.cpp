@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     for (const char* required : {"attention", "pose", "out"})
       if (!args.has(required) || args.get(required).empty())
         throw fvp::cli::UsageError(std::string("--") + required + " is required");
-    const long seed = args.integer("seed"), top = args.integer("top");
+    const long seed = args.seed("seed"), top = args.integer("top", 0, 100000000);
     if (seed < 0 || top < 0) throw fvp::cli::UsageError("--seed and --top must not be negative");
     const bool has_ws = args.has("workspace") && !args.get("workspace").empty();
     const bool has_base = args.has("base") && !args.get("base").empty();
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     fvp::ViewpointPlanner planner(config, attention, side, static_cast<std::uint64_t>(seed));
     const fvp::ProposalRound round =
         planner.propose(map, camera, current, workspace ? &*workspace : nullptr,
-                        static_cast<unsigned>(std::max(0L, args.integer("threads"))));
+                        static_cast<unsigned>(std::max(0L, args.integer("threads", 0, 1024))));
     std::vector<fvp::Candidate> ranked = fvp::rankCandidates(round.candidates);
     if (top > 0 && ranked.size() > static_cast<std::size_t>(top)) ranked.resize(top);
     fvp::writeViewpointsCsv(args.get("out"), ranked);

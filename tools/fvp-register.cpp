@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
     fvp::SizingOptions options;
     fvp::cli::readCentroidOptions(args, options.centroids);
     fvp::cli::readRegistrationOptions(args, options.registration);
-    options.registration.max_iterations = static_cast<int>(args.integer("max-iterations"));
+    options.registration.max_iterations =
+        static_cast<int>(args.integer("max-iterations", 1, 100000));
     const std::optional<std::filesystem::path> out =
         args.has("out") ? std::optional<std::filesystem::path>(args.get("out")) : std::nullopt;
     const auto& folders = args.positional();

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fvp/core/error.hpp>
 #include <fvp/planning/session.hpp>
+#include <fvp/robot/workspace_tree.hpp>
 #include <fvp/sim/scene.hpp>
 #include <iostream>
 #include <memory>
@@ -21,7 +22,7 @@ fvp::FixedCosts parseFixedCosts(const std::string& text) {
   while (std::getline(in, cell, ',')) {
     char* end = nullptr;
     const double x = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0' || !(x >= 0))
+    if (cell.empty() || *end != '\0' || !(x >= 0 && x <= 3600))
       throw fvp::cli::UsageError("--fixed-costs takes four non-negative numbers: " + text);
     v.push_back(x);
   }
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
         .option("fixed-costs", "0.05,0.5,0.3,0.2",
                 "with --compute-time fixed: seconds per sampling round, IG round, motion "
                 "attempt, map update")
-        .option("capture-latency", "1", "seconds charged per capture")
+        .option("capture-latency", "1", "seconds charged per capture, in (0, 3600]")
         .option("disparity-margin", "0.01",
                 "after the initial view, match stereo only in the image box of the Attention "
                 "Region grown by this (metres) and within the map range; -1: whole frames")
@@ -110,11 +111,11 @@ int main(int argc, char** argv) {
         throw fvp::cli::UsageError(std::string("--") + required + " is required");
     const double scale = args.number("scale");
     if (!(scale > 0.05 && scale <= 4)) throw fvp::cli::UsageError("--scale must be in (0.05, 4]");
-    const long seed = args.integer("seed");
+    const long seed = args.seed("seed");
     if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
-    const double budget = args.number("budget");
+    const double budget = args.number("budget", fvp::Range::nonNegative(86400));
     if (!(budget >= 0)) throw fvp::cli::UsageError("--budget must be >= 0");
-    const long stride = args.integer("stride");
+    const long stride = args.integer("stride", 1, 10000);
     if (stride < 1) throw fvp::cli::UsageError("--stride must be >= 1");
     fvp::ComputeTime compute_time;
     try {
@@ -129,17 +130,18 @@ int main(int argc, char** argv) {
     config.budget_s = budget;
     config.compute_time = compute_time;
     config.fixed_costs = parseFixedCosts(args.get("fixed-costs"));
-    config.capture_latency_s = args.number("capture-latency");
+    config.capture_latency_s = args.number("capture-latency", fvp::Range::positive(3600));
     config.seed = static_cast<std::uint64_t>(seed);
     config.camera = fvp::StereoCamera::fieldDefault().scaled(scale);
     config.render.wind = !args.has("no-wind");
     config.render.noise = !args.has("no-noise");
     config.cloud_stride = static_cast<int>(stride);
-    config.disparity_margin = args.number("disparity-margin");
+    config.disparity_margin = args.number("disparity-margin", fvp::Range::nonNegative(1));
     config.write_right_images = args.has("right-images");
-    config.workspace_samples = static_cast<std::uint64_t>(args.integer("workspace-samples"));
-    config.motion.time_limit = args.number("motion-time");
-    config.threads = static_cast<unsigned>(std::max(0L, args.integer("threads")));
+    config.workspace_samples =
+        static_cast<std::uint64_t>(args.integer("workspace-samples", 1, fvp::kMaxWorkspaceSamples));
+    config.motion.time_limit = args.number("motion-time", fvp::Range::positive(3600));
+    config.threads = static_cast<unsigned>(std::max(0L, args.integer("threads", 0, 1024)));
     int views = 0;
     if (!args.has("quiet"))
       config.progress = [&views](const fvp::StepRecord& step, const fvp::Budget& b) {

@@ -74,11 +74,13 @@ int main(int argc, char** argv) {
     fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     Settings settings;
-    settings.segmentation.hsv_threshold = args.number("hsv-threshold");
-    settings.segmentation.value_weight = args.number("value-weight");
-    settings.segmentation.dbscan_eps = args.number("eps");
-    settings.segmentation.dbscan_min_samples = static_cast<int>(args.integer("min-samples"));
-    settings.segmentation.min_mask_pixels = static_cast<int>(args.integer("min-pixels"));
+    settings.segmentation.hsv_threshold = args.number("hsv-threshold", fvp::Range::positive(10));
+    settings.segmentation.value_weight = args.number("value-weight", fvp::Range::nonNegative(100));
+    settings.segmentation.dbscan_eps = args.number("eps", fvp::Range::positive(10));
+    settings.segmentation.dbscan_min_samples =
+        static_cast<int>(args.integer("min-samples", 1, 1000000));
+    settings.segmentation.min_mask_pixels =
+        static_cast<int>(args.integer("min-pixels", 0, 100000000));
     settings.segment = !args.has("centroids-only");
     settings.centroids = args.has("centroids") || args.has("centroids-only");
     fvp::cli::readCentroidOptions(args, settings.centroid_options);

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
         throw fvp::cli::UsageError(std::string("--") + required + " is required");
     const double scale = args.number("scale");
     if (!(scale > 0.05 && scale <= 4)) throw fvp::cli::UsageError("--scale must be in (0.05, 4]");
-    const long seed = args.integer("seed");
+    const long seed = args.seed("seed");
     if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
 
     const fvp::sim::Scene scene = fvp::sim::readScene(args.get("scene"));
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     options.seed = static_cast<std::uint64_t>(seed);
     options.render.wind = !args.has("no-wind");
     options.render.noise = !args.has("no-noise");
-    options.render.threads = static_cast<int>(args.integer("threads"));
+    options.render.threads = static_cast<int>(args.integer("threads", 0, 1024));
     fvp::sim::writeSimCapture(scene, fvp::StereoCamera::fieldDefault().scaled(scale), poses,
                               args.get("out"), options, [](int done, int total) {
                                 std::cerr << "fvp-sim-capture: frame " << done << "/" << total

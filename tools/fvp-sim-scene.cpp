@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     } catch (const fvp::Error& e) {
       throw fvp::cli::UsageError(e.what());
     }
-    const long seed = args.integer("seed");
+    const long seed = args.seed("seed");
     if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
     const fvp::sim::Scene scene =
         fvp::sim::generateScene(topology, foliage, static_cast<std::uint64_t>(seed));

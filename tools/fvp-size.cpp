@@ -14,8 +14,8 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   fvp::SizingOptions options;
   fvp::cli::readCentroidOptions(args, options.centroids);
   fvp::cli::readRegistrationOptions(args, options.registration);
-  options.association.tau = args.number("tau");
-  options.association.min_cluster = static_cast<int>(args.integer("min-views"));
+  options.association.tau = args.number("tau", fvp::Range::positive(1));
+  options.association.min_cluster = static_cast<int>(args.integer("min-views", 1, 100000));
   const std::string disparity = args.get("disparity");
   if (disparity == "median")
     options.ellipse.disparity = fvp::DisparityStatistic::Median;
@@ -30,10 +30,10 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
     options.final_size.aggregate = fvp::SizeAggregate::Median;
   else
     throw fvp::cli::UsageError("--final wants largest or median, not '" + aggregate + "'");
-  options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels"));
-  options.ellipse.edge_px = args.number("edge-px");
-  options.final_size.min_fill = args.number("min-fill");
-  options.final_size.min_aspect = args.number("min-aspect");
+  options.ellipse.min_pixels = static_cast<int>(args.integer("min-pixels", 1, 100000000));
+  options.ellipse.edge_px = args.number("edge-px", fvp::Range::closed(0, 100));
+  options.final_size.min_fill = args.number("min-fill", fvp::Range::closed(0, 10));
+  options.final_size.min_aspect = args.number("min-aspect", fvp::Range::closed(0, 1));
   return options;
 }
 

@@ -1,6 +1,7 @@
 // fvp-target: the target cluster and its Attention Region from one frame
 // (AprilTag + density map of fruitlet centroids), written to attention.yaml.
 #include <fvp/core/error.hpp>
+#include <fvp/io/attention_io.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/image_io.hpp>
 #include <fvp/perception/target_cluster.hpp>
@@ -13,14 +14,14 @@ namespace {
 fvp::TargetOptions targetOptions(const fvp::cli::Args& args) {
   fvp::TargetOptions o;
   o.tag.family = args.get("tag-family");
-  o.tag.size_m = args.number("tag-size");
-  o.tag_id = static_cast<int>(args.integer("tag-id"));
-  o.density.resolution = args.number("resolution");
-  o.density.sigma = args.number("sigma");
-  o.sphere.default_radius = args.number("radius");
-  o.sphere.min_radius = args.number("min-radius");
-  o.sphere.margin = args.number("margin");
-  o.max_tag_distance = args.number("max-tag-distance");
+  o.tag.size_m = args.number("tag-size", fvp::Range::positive(10));
+  o.tag_id = static_cast<int>(args.integer("tag-id", -1, 100000));
+  o.density.resolution = args.number("resolution", fvp::Range::closed(1e-4, 1));
+  o.density.sigma = args.number("sigma", fvp::Range::positive(10));
+  o.sphere.default_radius = args.number("radius", fvp::Range::positive(fvp::kMaxAttentionRadius));
+  o.sphere.min_radius = args.number("min-radius", fvp::Range::positive(fvp::kMaxAttentionRadius));
+  o.sphere.margin = args.number("margin", fvp::Range::nonNegative(10));
+  o.max_tag_distance = args.number("max-tag-distance", fvp::Range::positive(100));
   return o;
 }
 
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
         .option("preview", "", "write a preview PNG to this file");
     args.parse(argc, argv);
     const fvp::TargetOptions options = targetOptions(args);
-    const auto frame = static_cast<fvp::FrameId>(args.integer("frame"));
+    const auto frame = static_cast<fvp::FrameId>(args.integer("frame", 0, 999999));
     const std::string preview = args.has("preview") ? args.get("preview") : "";
     if (!preview.empty() && args.positional().size() > 1)
       throw fvp::cli::UsageError("--preview takes one capture folder");

@@ -22,17 +22,17 @@ int run(int argc, char** argv) {
                       "number of threads.");
   args.option("urdf", "", "robot URDF (e.g. data/robots/ur5_slider.urdf)")
       .option("output", "", "output workspace tree, OctoMap binary .bt (also -o)")
-      .option("samples", "10000000", "joint configurations to sample")
-      .option("resolution", "0.02", "voxel edge, metres")
+      .option("samples", "10000000", "joint configurations to sample (at most 10^9)")
+      .option("resolution", "0.02", "voxel edge, metres, in [0.001, 1]")
       .option("seed", "0", "random seed")
       .option("threads", "0", "worker threads (0 = all cores)")
       .flag("quiet", "no progress line");
   args.parse(argc, argv);
 
-  const long samples = args.integer("samples");
-  const long seed = args.integer("seed");
-  const long threads = args.integer("threads");
-  const double resolution = args.number("resolution");
+  const long samples = args.integer("samples", 1, fvp::kMaxWorkspaceSamples);
+  const long seed = args.seed("seed");
+  const long threads = args.integer("threads", 0, 1024);
+  const double resolution = args.number("resolution", fvp::workspaceResolutionRange());
   if (samples < 1) throw fvp::cli::UsageError("--samples must be at least 1");
   if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
   if (threads < 0) throw fvp::cli::UsageError("--threads must not be negative");

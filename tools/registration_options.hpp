@@ -26,10 +26,11 @@ inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "
 
 /// Reads what declareRegistrationOptions declared into `options`.
 inline void readRegistrationOptions(const Args& args, RegistrationOptions& options) {
-  options.bound = args.number("bound");
-  options.scale = args.number("scale");
+  options.bound = args.number("bound", Range::positive(10));
+  options.scale = args.number("scale", Range::positive(10));
   options.refine = !args.has("no-refine");
-  if (args.get("refine-scale") != "auto") options.refine_scale = args.number("refine-scale");
+  if (args.get("refine-scale") != "auto")
+    options.refine_scale = args.number("refine-scale", Range::positive(10));
   options.mean_frame = !args.has("fixed-frame");
 }
 

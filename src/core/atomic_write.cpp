@@ -12,6 +12,11 @@ namespace fs = std::filesystem;
 void writeAtomic(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   static std::atomic<unsigned> counter{0};
   std::error_code ec;
+  // The rename would replace a device node, FIFO, socket or folder with a
+  // regular file; an output that exists must already be one (or a link to one).
+  const fs::file_status existing = fs::status(path, ec);
+  if (fs::exists(existing) && !fs::is_regular_file(existing))
+    throw Error(path, "exists and is not a regular file; refusing to replace it");
   if (path.has_parent_path()) {
     fs::create_directories(path.parent_path(), ec);
     if (ec) throw Error(path.parent_path(), "cannot create folder: " + ec.message());

@@ -8,10 +8,14 @@ Pose makePose(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rota
               const std::string& what) {
   if (!translation.allFinite()) throw Error(what, "translation is not finite");
   if (!rotation.coeffs().allFinite()) throw Error(what, "quaternion is not finite");
-  const double norm = rotation.norm();
-  if (norm < 1e-9) throw Error(what, "quaternion has zero norm");
+  // Scale by the largest component first: the norm of components near 1e200
+  // overflows to inf and would normalise to zero (read as the identity).
+  const double largest = rotation.coeffs().cwiseAbs().maxCoeff();
+  if (largest < 1e-9) throw Error(what, "quaternion has zero norm");
+  Eigen::Quaterniond unit(rotation.coeffs() / largest);
+  unit.normalize();
   Pose pose = Pose::Identity();
-  pose.linear() = rotation.normalized().toRotationMatrix();
+  pose.linear() = unit.toRotationMatrix();
   pose.translation() = translation;
   return pose;
 }

@@ -19,7 +19,8 @@ StereoCamera StereoCamera::fromCameraInfo(const CameraInfo& left, const CameraIn
   const auto& pr = right.projection;
   if (!(pl[0] > 0) || !(pr[0] > 0)) throw Error("camera_info: projection fx must be positive");
   const double baseline = -pr[3] / pr[0];
-  if (!(baseline > 0)) throw Error("camera_info: right projection P[3] must be -fx*baseline < 0");
+  if (!(baseline > 0 && baseline < 100))
+    throw Error("camera_info: right projection P[3] must be -fx*baseline, baseline in (0, 100) m");
   return StereoCamera(pl[0], pl[5], pl[2], pl[6], left.width, left.height, baseline);
 }
 

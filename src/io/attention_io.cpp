@@ -7,8 +7,10 @@ AttentionRegion readAttention(const std::filesystem::path& file) {
   const YAML::Node root = loadYamlFile(file);
   AttentionRegion region;
   region.center = requireVector3(root, "center", file);
-  region.radius = required<double>(root, "radius", file);
-  if (!(region.radius > 0)) throw Error(file, "radius must be positive");
+  if (!(region.center.cwiseAbs().maxCoeff() <= kMaxAttentionDistance))
+    throw Error(file, "center lies farther than " + numberText(kMaxAttentionDistance) +
+                          " m from the origin");
+  region.radius = requiredIn(root, "radius", Range::positive(kMaxAttentionRadius), file);
   if (root["tag"]) region.tag_pose = poseFromYaml(root["tag"], file);
   return region;
 }

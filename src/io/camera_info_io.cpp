@@ -1,5 +1,7 @@
+#include <cmath>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/camera_info_io.hpp>
+#include <fvp/io/image_io.hpp>
 
 namespace fvp {
 namespace {
@@ -18,6 +20,9 @@ std::array<double, N> readMatrix(const YAML::Node& node, const std::string& key,
     } catch (const YAML::Exception&) {
       throw Error(file, "'" + key + "' holds a value that is not a number");
     }
+    if (!std::isfinite(values[i]))
+      throw Error(file,
+                  "'" + key + "' holds a value that is not finite: '" + scalarText(data[i]) + "'");
   }
   return values;
 }
@@ -41,18 +46,29 @@ CameraInfo readCameraInfo(const std::filesystem::path& file) {
   CameraInfo info;
   info.width = required<int>(root, "image_width", file);
   info.height = required<int>(root, "image_height", file);
-  if (info.width <= 0 || info.height <= 0) throw Error(file, "image size must be positive");
+  if (info.width <= 0 || info.height <= 0 || info.width > kMaxImageSide ||
+      info.height > kMaxImageSide || double(info.width) * info.height > kMaxImagePixels)
+    throw Error(file, "image size " + std::to_string(info.width) + "x" +
+                          std::to_string(info.height) + " is not in 1.." +
+                          std::to_string(kMaxImageSide) + " a side, at most " +
+                          numberText(kMaxImagePixels) + " pixels");
   info.camera_name = optional<std::string>(root, "camera_name", "camera", file);
   info.camera_matrix = readMatrix<9>(root, "camera_matrix", file);
   info.distortion_model = optional<std::string>(root, "distortion_model", "plumb_bob", file);
   if (root["distortion_coefficients"]) {
     const YAML::Node data = requireKey(root["distortion_coefficients"], "data", file);
-    for (std::size_t i = 0; i < data.size() && i < info.distortion.size(); ++i)
-      info.distortion[i] = data[i].as<double>();
+    for (std::size_t i = 0; i < data.size() && i < info.distortion.size(); ++i) {
+      info.distortion[i] = withFile(file, [&] { return data[i].as<double>(); });
+      if (!std::isfinite(info.distortion[i]))
+        throw Error(file, "'distortion_coefficients' holds a value that is not finite");
+    }
   }
   if (root["rectification_matrix"])
     info.rectification = readMatrix<9>(root, "rectification_matrix", file);
   info.projection = readMatrix<12>(root, "projection_matrix", file);
+  // fx, fy > 0 (checked here, so the message names this file and not its pair).
+  if (!(info.projection[0] > 0) || !(info.projection[5] > 0))
+    throw Error(file, "projection_matrix: fx and fy must be positive");
   return info;
 }
 

@@ -40,7 +40,13 @@ void requireCameraSize(const fs::path& file, const cv::Size& size, const StereoC
 }
 
 // A raster part read by its format's reader, its size checked against camera_info.
+// The header's size is checked first, so a file claiming a huge raster is
+// refused before it is decoded.
 cv::Mat readSized(const fs::path& file, cv::Mat (*read)(const fs::path&), const StereoCamera& cam) {
+  if (fs::exists(file)) {
+    const cv::Size declared = headerSize(file);
+    if (!declared.empty()) requireCameraSize(file, declared, cam);
+  }
   cv::Mat raster = read(file);
   requireCameraSize(file, raster.size(), cam);
   return raster;
@@ -127,13 +133,10 @@ const StereoCamera& CaptureFolder::camera() const {
   if (!camera_) {
     const fs::path left = root_ / "camera_info" / "left.yaml";
     const fs::path right = root_ / "camera_info" / "right.yaml";
-    const CameraInfo left_info = readCameraInfo(left);
+    const CameraInfo left_info = readCameraInfo(left);  // each checked on its own first
     const CameraInfo right_info = readCameraInfo(right);
-    try {
-      camera_ = StereoCamera::fromCameraInfo(left_info, right_info);
-    } catch (const Error& e) {
-      throw Error(right, e.problem());
-    }
+    // What is left is how the pair agrees: sizes, and the right's baseline term.
+    camera_ = withFile(right, [&] { return StereoCamera::fromCameraInfo(left_info, right_info); });
   }
   return *camera_;
 }
@@ -209,11 +212,9 @@ void CaptureFolder::validate(const std::vector<Stream>& required) const {
   }
   for (FrameId id : all) {
     if (has(Stream::Pose, id)) pose(id);
-    for (Stream stream : {Stream::LeftImage, Stream::RightImage}) {
-      if (!has(stream, id)) continue;
-      const fs::path file = path(stream, id);
-      checkSize(file, imageSize(file));
-    }
+    // Decoded, not only their headers: a truncated image must fail here.
+    if (has(Stream::LeftImage, id)) leftImage(id);
+    if (has(Stream::RightImage, id)) rightImage(id);
     if (has(Stream::Mask, id)) mask(id);  // size, and really 16-bit
     if (has(Stream::Disparity, id)) disparity(id);
   }

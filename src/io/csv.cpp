@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fvp/core/atomic_write.hpp>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/csv.hpp>
 #include <sstream>
@@ -40,20 +41,35 @@ std::size_t CsvTable::column(const std::string& name) const {
 
 double CsvTable::number(std::size_t row, const std::string& name) const {
   const std::string& cell = rows_.at(row)[column(name)];
-  char* end = nullptr;
-  const double value = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || *end != '\0')
+  const auto value = parseFinite(cell);
+  if (!value)
     throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name +
-                           "': not a number: '" + cell + "'");
+                           "': not a finite number: '" + cell + "'");
+  return *value;
+}
+
+double CsvTable::number(std::size_t row, const std::string& name, const Range& range) const {
+  const double value = number(row, name);
+  const std::string problem = rangeProblem(value, range);
+  if (!problem.empty())
+    throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name + "': " + problem);
   return value;
 }
 
 int CsvTable::integer(std::size_t row, const std::string& name) const {
   const double value = number(row, name);
-  if (value != static_cast<int>(value))
-    throw Error(file_,
-                "line " + std::to_string(row + 2) + ", column '" + name + "': not an integer");
+  if (!fitsInt(value))
+    throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name +
+                           "': not an integer: '" + rows_[row][column(name)] + "'");
   return static_cast<int>(value);
+}
+
+int CsvTable::integer(std::size_t row, const std::string& name, int lo, int hi) const {
+  const int value = integer(row, name);
+  if (value < lo || value > hi)
+    throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name +
+                           "': " + rangeProblem(value, Range::closed(lo, hi)));
+  return value;
 }
 
 CsvTable CsvTable::read(const std::filesystem::path& file,

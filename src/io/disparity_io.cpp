@@ -4,9 +4,13 @@
 #include <cstring>
 #include <fstream>
 #include <fvp/core/atomic_write.hpp>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/disparity_io.hpp>
+#include <fvp/io/image_io.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "quiet_stderr.hpp"
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -17,6 +21,22 @@ std::string lowerExtension(const fs::path& file) {
   std::string ext = file.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
+}
+
+// "1080, 1440" -> rows, cols, each in 1..kMaxImageSide (no sscanf overflow).
+bool parseDims(const std::string& dims, int& rows, int& cols) {
+  const auto comma = dims.find(',');
+  const auto trim = [](std::string t) {
+    t.erase(0, t.find_first_not_of(' '));
+    t.erase(t.find_last_not_of(' ') + 1);
+    return t;
+  };
+  const auto r = parseInteger(trim(dims.substr(0, comma)), 1, kMaxImageSide);
+  const auto c = parseInteger(trim(dims.substr(comma + 1)), 1, kMaxImageSide);
+  if (!r || !c) return false;
+  rows = static_cast<int>(*r);
+  cols = static_cast<int>(*c);
+  return true;
 }
 
 // NumPy .npy, version 1-3, little-endian float32, C order, 2-D.
@@ -37,10 +57,12 @@ cv::Mat readNpy(const fs::path& file) {
   }
   if (bytes.size() < offset + header_len) throw Error(file, "truncated .npy header");
   const std::string header = bytes.substr(offset, header_len);
-  if (header.find("'<f4'") == std::string::npos)
+  if (header.find("'descr': '<f4'") == std::string::npos)
     throw Error(file, ".npy disparity must be little-endian float32 ('<f4')");
   if (header.find("'fortran_order': False") == std::string::npos)
     throw Error(file, ".npy disparity must be in C order");
+  if (header.empty() || header.back() != '\n' || header.front() != '{')
+    throw Error(file, ".npy header is not a dictionary ending in a newline");
   // The shape tuple, e.g. "'shape': (1080, 1440), ": exactly two integers.
   const auto at = header.find("'shape'");
   const auto open = at == std::string::npos ? at : header.find('(', at);
@@ -49,12 +71,16 @@ cv::Mat readNpy(const fs::path& file) {
   std::string dims = header.substr(open + 1, close - open - 1);
   while (!dims.empty() && (dims.back() == ' ' || dims.back() == ',')) dims.pop_back();
   int rows = 0, cols = 0;
-  if (std::count(dims.begin(), dims.end(), ',') != 1 ||
-      std::sscanf(dims.c_str(), "%d , %d", &rows, &cols) != 2 || rows <= 0 || cols <= 0)
-    throw Error(file, ".npy disparity must be a 2-D array");
+  if (std::count(dims.begin(), dims.end(), ',') != 1 || !parseDims(dims, rows, cols))
+    throw Error(file, ".npy disparity must be a 2-D array of at most " +
+                          std::to_string(kMaxImageSide) + " a side");
+  requireRasterLimits(file, {cols, rows});
   const std::size_t data_bytes = std::size_t(rows) * cols * sizeof(float);
-  if (bytes.size() < offset + header_len + data_bytes)
-    throw Error(file, "truncated .npy data: expected " + std::to_string(data_bytes) + " bytes");
+  const std::size_t have = bytes.size() - offset - header_len;
+  if (have != data_bytes)
+    throw Error(file, std::string(have < data_bytes ? "truncated" : "overlong") +
+                          " .npy data: the header's shape needs " + std::to_string(data_bytes) +
+                          " bytes, the file holds " + std::to_string(have));
   cv::Mat disparity(rows, cols, CV_32FC1);
   std::memcpy(disparity.data, bytes.data() + offset + header_len, data_bytes);
   return disparity;
@@ -69,7 +95,13 @@ cv::Mat readDisparity(const fs::path& file) {
   if (ext == ".npy") {
     disparity = readNpy(file);
   } else {
-    const cv::Mat raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    if (!std::ifstream(file, std::ios::binary)) throw Error(file, "cannot read file");
+    requireRasterLimits(file, headerSize(file));
+    cv::Mat raw;
+    {
+      detail::QuietStderr quiet;  // libpng's and libtiff's warnings
+      raw = withFile(file, [&] { return cv::imread(file.string(), cv::IMREAD_UNCHANGED); });
+    }
     if (raw.empty())
       throw Error(file, "not a readable disparity image (corrupt or unknown format)");
     if (raw.channels() != 1) throw Error(file, "disparity must have one channel");

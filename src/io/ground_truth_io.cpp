@@ -1,5 +1,6 @@
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/ground_truth_io.hpp>
+#include <set>
 
 namespace fvp {
 
@@ -8,11 +9,15 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   const YAML::Node fruitlets = requireKey(root, "fruitlets", file);
   if (!fruitlets.IsSequence()) throw Error(file, "'fruitlets' must be a list");
   GroundTruth truth;
+  std::set<int> ids;
   for (const YAML::Node& node : fruitlets) {
     FruitletTruth f;
     f.id = required<int>(node, "id", file);
     f.center = requireVector3(node, "center", file);
-    f.diameter_mm = required<double>(node, "diameter_mm", file);
+    // A fruitlet is millimetres to centimetres across; 1000 mm is beyond any.
+    f.diameter_mm = requiredIn(node, "diameter_mm", Range::positive(1000), file);
+    if (!ids.insert(f.id).second)
+      throw Error(file, "fruitlet id " + std::to_string(f.id) + " appears twice");
     f.color = optional<std::string>(node, "color", "", file);
     truth.fruitlets.push_back(f);
   }
@@ -21,7 +26,7 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
     TagTruth tag;
     tag.family = optional<std::string>(node, "family", tag.family, file);
     tag.id = required<int>(node, "id", file);
-    tag.size_m = required<double>(node, "size_m", file);
+    tag.size_m = requiredIn(node, "size_m", Range::positive(10), file);
     tag.pose = poseFromYaml(node, file);
     truth.tag = tag;
   }

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/map/dual_map.hpp>
+#include <fvp/map/map_bounds.hpp>
 #include <type_traits>
 #include <utility>
 
@@ -35,12 +36,12 @@ void checkProbability(double p, const char* what) {
 }
 
 void checkConfig(const MapConfig& config, const AttentionRegion& attention) {
-  if (!(config.coarse_resolution > 0) || !(config.fine_resolution > 0)) {
-    throw Error("map config: resolutions must be positive");
+  if (!mapResolutionRange().contains(config.coarse_resolution) ||
+      !mapResolutionRange().contains(config.fine_resolution)) {
+    throw Error("map config: resolutions must be " + mapResolutionRange().describe() + " m");
   }
-  if (!(attention.radius > 0) || !attention.center.allFinite()) {
-    throw Error("map: the Attention Region needs a finite centre and a positive radius");
-  }
+  checkAttentionFits(attention, config.mode == MapMode::SingleCoarse ? config.coarse_resolution
+                                                                     : config.fine_resolution);
   checkProbability(config.prob_hit, "prob_hit");
   checkProbability(config.prob_miss, "prob_miss");
   checkProbability(config.clamp_min, "clamp_min");

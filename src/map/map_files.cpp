@@ -4,8 +4,11 @@
 #include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
+#include <fvp/core/octree_file.hpp>
 #include <fvp/core/yaml.hpp>
+#include <fvp/io/attention_io.hpp>
 #include <fvp/map/frontiers.hpp>
+#include <fvp/map/map_bounds.hpp>
 #include <fvp/map/map_files.hpp>
 #include <sstream>
 
@@ -41,16 +44,21 @@ void writeBinaryTree(const octomap::OcTree& tree, const fs::path& path) {
   });
 }
 
-/// Reads an .ot file and checks its tree type.
+/// Reads an .ot file after checking its structure (type, resolution, every
+/// node present, nothing after), so OctoMap never parses a bad stream.
 template <class Tree>
-std::unique_ptr<Tree> readFullTree(const fs::path& path, const std::string& type) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "no such file");
-  std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
-  if (!tree) throw Error(path, "not a readable OctoMap .ot file");
-  if (tree->getTreeType() != type) {
-    throw Error(path, "holds an octree of type " + tree->getTreeType() + ", expected " + type);
-  }
+std::unique_ptr<Tree> readFullTree(const fs::path& path, const std::string& type,
+                                   int payload_floats) {
+  const std::string bytes = readText(path);
+  const OctreeFileHeader header = checkFullOctree(bytes, path, type, payload_floats);
+  if (!mapResolutionRange().contains(header.resolution))
+    throw Error(path, "resolution " + numberText(header.resolution) + " m is not " +
+                          mapResolutionRange().describe());
+  if (header.size == 0) return std::make_unique<Tree>(header.resolution);
+  std::istringstream in(bytes);
+  std::unique_ptr<octomap::AbstractOcTree> tree(
+      withFile(path, [&] { return octomap::AbstractOcTree::read(in); }));
+  if (!tree || tree->getTreeType() != type) throw Error(path, "not a readable OctoMap .ot file");
   return std::unique_ptr<Tree>(static_cast<Tree*>(tree.release()));
 }
 
@@ -81,8 +89,8 @@ std::pair<MapConfig, AttentionRegion> configFromYaml(const fs::path& file) {
     if (!e.path().empty()) throw;
     throw Error(file, e.problem());
   }
-  c.coarse_resolution = required<double>(node, "coarse_resolution", file);
-  c.fine_resolution = required<double>(node, "fine_resolution", file);
+  c.coarse_resolution = requiredIn(node, "coarse_resolution", mapResolutionRange(), file);
+  c.fine_resolution = requiredIn(node, "fine_resolution", mapResolutionRange(), file);
   c.max_range = optional<double>(node, "max_range", c.max_range, file);
   c.prob_hit = optional<double>(node, "prob_hit", c.prob_hit, file);
   c.prob_miss = optional<double>(node, "prob_miss", c.prob_miss, file);
@@ -93,7 +101,7 @@ std::pair<MapConfig, AttentionRegion> configFromYaml(const fs::path& file) {
   const YAML::Node attention = requireKey(node, "attention", file);
   AttentionRegion region;
   region.center = requireVector3(attention, "center", file);
-  region.radius = required<double>(attention, "radius", file);
+  region.radius = requiredIn(attention, "radius", Range::positive(kMaxAttentionRadius), file);
   return {c, region};
 }
 
@@ -128,12 +136,12 @@ void writeMapFiles(const DualMap& map, const fs::path& folder) {
 
 DualMap readMapFiles(const fs::path& folder) {
   const auto [config, region] = configFromYaml(folder / "map.yaml");
-  DualMap map(region, config);
+  DualMap map = withFile(folder / "map.yaml", [&] { return DualMap(region, config); });
   std::unique_ptr<octomap::OcTree> coarse;
   if (config.mode == MapMode::Dual) {
-    coarse = readFullTree<octomap::OcTree>(folder / "coarse.ot", "OcTree");
+    coarse = readFullTree<octomap::OcTree>(folder / "coarse.ot", "OcTree", 1);
   }
-  auto fine = readFullTree<RoiOcTree>(folder / "fine.ot", "RoiOcTree");
+  auto fine = readFullTree<RoiOcTree>(folder / "fine.ot", "RoiOcTree", 2);
   try {
     map.setTrees(std::move(coarse), std::move(fine));
   } catch (const Error& e) {

@@ -127,7 +127,12 @@ std::vector<CentroidRow> captureCentroids(const CaptureFolder& capture,
   if (options.use_attention && capture.hasAttention()) attention = capture.attention();
   std::vector<CentroidRow> rows;
   for (const FrameId id : capture.frames(Stream::Mask)) {
-    if (!capture.has(Stream::Disparity, id) || !capture.has(Stream::Pose, id)) continue;
+    // A masked frame without its disparity or pose is a broken capture, not a
+    // frame to skip: the sizes would silently lose its views.
+    for (const Stream needed : {Stream::Disparity, Stream::Pose})
+      if (!capture.has(needed, id))
+        throw Error(capture.path(needed, id), "frame " + frameName(id) + " is missing from " +
+                                                  streamName(needed) + " (present in masks)");
     for (const auto& c : detectionCentroids(capture.disparity(id), capture.mask(id),
                                             capture.pose(id), capture.camera(), attention, options))
       rows.push_back({id, c.detection, c.position, c.points});

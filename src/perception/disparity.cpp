@@ -39,19 +39,27 @@ int openCvMode(SgbmOptions::Mode mode) {
   return cv::StereoSGBM::MODE_SGBM;
 }
 
-void checkOptions(const SgbmOptions& o) {
-  if (o.num_disparities <= 0 || o.num_disparities % 16 != 0)
-    throw Error("SGBM: the number of disparities must be a positive multiple of 16");
-  if (o.block_size < 1 || o.block_size % 2 == 0)
-    throw Error("SGBM: the block size must be odd and positive");
-  if (o.p1 < 0 || o.p2 < 0 || (o.p1 > 0 && o.p2 > 0 && o.p2 <= o.p1))
-    throw Error("SGBM: penalties must satisfy 0 < P1 < P2");
-}
-
 }  // namespace
 
+void SgbmOptions::validate() const {
+  if (num_disparities < 16 || num_disparities > 1024 || num_disparities % 16 != 0)
+    throw Error("SGBM: the number of disparities must be a multiple of 16 in [16, 1024], not " +
+                std::to_string(num_disparities));
+  if (min_disparity < -4096 || min_disparity > 4096)
+    throw Error("SGBM: the minimum disparity must be in [-4096, 4096]");
+  if (block_size < 1 || block_size > 51 || block_size % 2 == 0)
+    throw Error("SGBM: the block size must be odd and in [1, 51]");
+  if (p1 < 0 || p2 < 0 || (p1 > 0 && p2 > 0 && p2 <= p1))
+    throw Error("SGBM: penalties must satisfy 0 < P1 < P2");
+  if (uniqueness < 0 || uniqueness > 100) throw Error("SGBM: uniqueness must be in [0, 100]");
+  if (speckle_window < 0 || speckle_range < 0)
+    throw Error("SGBM: the speckle window and range must not be negative");
+  if (!(min_brightness >= 0 && min_brightness <= 255))
+    throw Error("SGBM: the minimum brightness must be in [0, 255]");
+}
+
 cv::Mat computeDisparity(const cv::Mat& left, const cv::Mat& right, const SgbmOptions& options) {
-  checkOptions(options);
+  options.validate();
   if (left.empty() || left.size() != right.size() || left.type() != right.type() ||
       left.depth() != CV_8U || (left.channels() != 1 && left.channels() != 3))
     throw Error("SGBM: the images must be 8-bit grey or BGR pairs of one size");

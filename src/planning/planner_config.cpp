@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
+#include <fvp/map/map_bounds.hpp>
 #include <fvp/planning/planner_config.hpp>
 #include <sstream>
 
@@ -10,10 +11,19 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
+// An optional key, kept in its documented range (docs/input-limits.md): the
+// upper bounds keep a config from asking for more candidates, rays or
+// attempts than a run can hold in memory or finish.
 template <typename T>
-void read(const YAML::Node& node, const char* key, T& value, const std::filesystem::path& what) {
+void read(const YAML::Node& node, const char* key, T& value, const Range& range,
+          const std::filesystem::path& what) {
   value = optional<T>(node, key, value, what);
+  const std::string problem = rangeProblem(static_cast<double>(value), range);
+  if (!problem.empty()) throw Error(what, std::string("'") + key + "' " + problem);
 }
+
+const Range kMetres = Range::positive(100);
+const Range kCount = Range::closed(1, 100000);
 
 void requirePositive(double value, const char* key, const std::filesystem::path& what) {
   if (!(value > 0)) throw Error(what, std::string("'") + key + "' must be positive");
@@ -28,27 +38,27 @@ void readMap(const YAML::Node& node, MapConfig& map, const std::filesystem::path
       throw Error(what, e.problem());
     }
   }
-  read(node, "coarse_resolution", map.coarse_resolution, what);
-  read(node, "fine_resolution", map.fine_resolution, what);
-  read(node, "max_range", map.max_range, what);
+  read(node, "coarse_resolution", map.coarse_resolution, mapResolutionRange(), what);
+  read(node, "fine_resolution", map.fine_resolution, mapResolutionRange(), what);
+  read(node, "max_range", map.max_range, Range::closed(-1e6, 1e6), what);
   requirePositive(map.coarse_resolution, "coarse_resolution", what);
   requirePositive(map.fine_resolution, "fine_resolution", what);
 }
 
 void readSampling(const YAML::Node& node, SamplingConfig& s, const std::filesystem::path& what) {
   if (!node) return;
-  read(node, "sensor_distance", s.sensor_distance, what);
-  read(node, "min_distance", s.min_distance, what);
-  read(node, "max_distance", s.max_distance, what);
+  read(node, "sensor_distance", s.sensor_distance, kMetres, what);
+  read(node, "min_distance", s.min_distance, kMetres, what);
+  read(node, "max_distance", s.max_distance, kMetres, what);
   double half_angle_deg = s.cap_half_angle / kDegree;
-  read(node, "cap_half_angle_deg", half_angle_deg, what);
+  read(node, "cap_half_angle_deg", half_angle_deg, Range{0, 180, true, false}, what);
   s.cap_half_angle = half_angle_deg * kDegree;
-  read(node, "points_per_target", s.points_per_target, what);
-  read(node, "max_targets", s.max_targets, what);
-  read(node, "fallback_points", s.fallback_points, what);
-  read(node, "random_candidates", s.random_candidates, what);
-  read(node, "sphere_distance", s.sphere_distance, what);
-  read(node, "sphere_points", s.sphere_points, what);
+  read(node, "points_per_target", s.points_per_target, kCount, what);
+  read(node, "max_targets", s.max_targets, kCount, what);
+  read(node, "fallback_points", s.fallback_points, Range::closed(0, 100000), what);
+  read(node, "random_candidates", s.random_candidates, Range::closed(0, 100000), what);
+  read(node, "sphere_distance", s.sphere_distance, kMetres, what);
+  read(node, "sphere_points", s.sphere_points, kCount, what);
   requirePositive(s.sensor_distance, "sensor_distance", what);
   requirePositive(s.min_distance, "min_distance", what);
   requirePositive(s.sphere_distance, "sphere_distance", what);
@@ -59,9 +69,9 @@ void readSampling(const YAML::Node& node, SamplingConfig& s, const std::filesyst
 
 void readGain(const YAML::Node& node, GainConfig& g, const std::filesystem::path& what) {
   if (!node) return;
-  read(node, "rays_x", g.rays_x, what);
-  read(node, "rays_y", g.rays_y, what);
-  read(node, "max_range", g.max_range, what);
+  read(node, "rays_x", g.rays_x, Range::closed(1, 4096), what);
+  read(node, "rays_y", g.rays_y, Range::closed(1, 4096), what);
+  read(node, "max_range", g.max_range, kMetres, what);
   if (g.rays_x < 1 || g.rays_y < 1) throw Error(what, "'rays_x' and 'rays_y' must be >= 1");
   requirePositive(g.max_range, "gain max_range", what);
 }
@@ -82,10 +92,10 @@ PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what
   readSampling(root["sampling"], c.sampling, what);
   readGain(root["gain"], c.gain, what);
   if (const YAML::Node u = root["utility"]) {
-    read(u, "alpha", c.alpha, what);
-    read(u, "threshold", c.threshold, what);
+    read(u, "alpha", c.alpha, Range::closed(0, 1e6), what);
+    read(u, "threshold", c.threshold, Range::finite(), what);
   }
-  if (const YAML::Node m = root["motion"]) read(m, "max_attempts", c.max_attempts, what);
+  if (const YAML::Node m = root["motion"]) read(m, "max_attempts", c.max_attempts, kCount, what);
   if (c.max_attempts < 1) throw Error(what, "'max_attempts' must be >= 1");
   const bool roi = c.sampler == SamplerKind::RoiFibonacci || c.sampler == SamplerKind::RoiRandom;
   if (roi && !c.usesGain()) throw Error(what, "an ROI sampler needs an information_gain");

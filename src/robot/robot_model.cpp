@@ -68,6 +68,8 @@ class RobotModelBuilder {
                           const RobotModel::LoadOptions& options) {
     RobotModel model;
     model.name_ = urdf.getName();
+    // addLinks recurses per link: bound the tree so no file can exhaust the stack.
+    if (urdf.links_.size() > 10000) throw Error(what, "more than 10000 links");
     addLinks(model, *urdf.getRoot(), -1, what);
     model.camera_link_ = requireLink(model, options.camera_link, what);
     model.arm_base_link_ = requireLink(model, options.arm_base_link, what);
@@ -89,6 +91,8 @@ class RobotModelBuilder {
       out.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
       if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC) {
         if (!joint->limits) throw Error(what, "joint '" + joint->name + "' has no <limit>");
+        if (!out.axis.allFinite() || !out.joint_origin.matrix().allFinite())
+          throw Error(what, "joint '" + joint->name + "' has a non-finite origin or axis");
         if (out.axis.norm() < 1e-12)
           throw Error(what, "joint '" + joint->name + "' has a zero axis");
         out.axis.normalize();
@@ -98,9 +102,9 @@ class RobotModelBuilder {
         actuated.lower = joint->limits->lower;
         actuated.upper = joint->limits->upper;
         actuated.max_velocity = joint->limits->velocity;
-        if (!(actuated.upper > actuated.lower))
-          throw Error(what, "joint '" + joint->name + "' has an empty position range");
-        if (!(actuated.max_velocity > 0.0))
+        if (!(actuated.upper > actuated.lower) || !std::isfinite(actuated.upper - actuated.lower))
+          throw Error(what, "joint '" + joint->name + "' has an empty or infinite position range");
+        if (!(actuated.max_velocity > 0.0) || !std::isfinite(actuated.max_velocity))
           throw Error(what, "joint '" + joint->name + "' has no positive velocity limit");
         out.joint = static_cast<int>(model.joints_.size());
         model.joints_.push_back(actuated);

@@ -4,9 +4,11 @@
 #include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
+#include <fvp/core/octree_file.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/workspace_tree.hpp>
+#include <sstream>
 #include <thread>
 #include <unordered_set>
 #include <vector>
@@ -111,9 +113,13 @@ WorkspaceTree WorkspaceTree::build(const RobotModel& robot, const WorkspaceOptio
 }
 
 WorkspaceTree WorkspaceTree::load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open the workspace tree");
-  auto tree = std::make_shared<octomap::OcTree>(0.1);
+  const std::string bytes = readText(path);
+  const OctreeFileHeader header = checkBinaryOctree(bytes, path);  // before OctoMap parses it
+  if (!workspaceResolutionRange().contains(header.resolution))
+    throw Error(path, "workspace resolution " + numberText(header.resolution) + " m is not " +
+                          workspaceResolutionRange().describe());
+  std::istringstream in(bytes);
+  auto tree = std::make_shared<octomap::OcTree>(header.resolution);
   if (!tree->readBinary(in)) throw Error(path, "not an OctoMap binary (.bt) tree");
   WorkspaceTree workspace(tree->getResolution());
   workspace.tree_ = tree;

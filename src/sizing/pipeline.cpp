@@ -26,8 +26,10 @@ std::map<int, Eigen::Matrix3d> frameRotations(const CaptureFolder& capture,
 std::map<DetectionKey, Eigen::Vector3d> registeredByDetection(const SizingWorkspace& ws,
                                                               const SizingOptions& options) {
   const std::vector<CentroidRow> centroids = ensureCentroids(ws, options);
-  const std::vector<Eigen::Vector3d> positions =
-      registeredPositions(ws.capture(), centroids, ensureRegistration(ws, options));
+  const std::vector<RegistrationRow> registration = ensureRegistration(ws, options);
+  const std::vector<Eigen::Vector3d> positions = withFile(ws.input("registration.csv"), [&] {
+    return registeredPositions(ws.capture(), centroids, registration);
+  });
   std::map<DetectionKey, Eigen::Vector3d> by_detection;
   for (std::size_t i = 0; i < centroids.size(); ++i)
     by_detection[{centroids[i].frame, centroids[i].detection}] = positions[i];
@@ -124,7 +126,9 @@ std::vector<Eigen::Vector3d> registeredPositions(const CaptureFolder& capture,
   positions.reserve(centroids.size());
   for (const CentroidRow& c : centroids) {
     const auto it = offset_of.find(c.frame);
-    const Eigen::Vector3d offset = it == offset_of.end() ? Eigen::Vector3d::Zero() : it->second;
+    if (it == offset_of.end())
+      throw Error("no offset for frame " + std::to_string(c.frame) + ", which has centroids");
+    const Eigen::Vector3d offset = it->second;
     positions.push_back(c.position + rotations.at(c.frame) * offset);
   }
   return positions;
@@ -151,8 +155,10 @@ RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const Sizing
 std::vector<AssociationRow> writeAssociationStep(const SizingWorkspace& ws,
                                                  const SizingOptions& options) {
   const std::vector<CentroidRow> centroids = ensureCentroids(ws, options);
-  const std::vector<Eigen::Vector3d> positions =
-      registeredPositions(ws.capture(), centroids, ensureRegistration(ws, options));
+  const std::vector<RegistrationRow> registration = ensureRegistration(ws, options);
+  const std::vector<Eigen::Vector3d> positions = withFile(ws.input("registration.csv"), [&] {
+    return registeredPositions(ws.capture(), centroids, registration);
+  });
   std::vector<AssociationNode> nodes;
   for (std::size_t i = 0; i < centroids.size(); ++i)
     nodes.push_back({centroids[i].frame, centroids[i].detection, positions[i]});

@@ -61,15 +61,21 @@ Range rangeOf(const std::vector<SizeMatch>& matches) {
 
 void axes(std::ostringstream& svg, const Range& r) {
   const double step = std::max(1.0, std::ceil((r.hi - r.lo) / 10));
+  // Counted ticks, not mm += step: at magnitudes where step is below the
+  // spacing of doubles the sum would never reach hi.
+  const int ticks =
+      std::isfinite(r.hi - r.lo) ? std::min(100, int((r.hi - r.lo) / step + 1e-9)) : 0;
   svg << "<g stroke=\"#ccc\" stroke-width=\"1\">\n";
-  for (double mm = r.lo; mm <= r.hi + 1e-9; mm += step) {
+  for (int i = 0; i <= ticks; ++i) {
+    const double mm = r.lo + i * step;
     svg << "<line x1=\"" << r.x(mm) << "\" y1=\"" << r.y(r.lo) << "\" x2=\"" << r.x(mm)
         << "\" y2=\"" << r.y(r.hi) << "\"/>\n";
     svg << "<line x1=\"" << r.x(r.lo) << "\" y1=\"" << r.y(mm) << "\" x2=\"" << r.x(r.hi)
         << "\" y2=\"" << r.y(mm) << "\"/>\n";
   }
   svg << "</g>\n<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n";
-  for (double mm = r.lo; mm <= r.hi + 1e-9; mm += step) {
+  for (int i = 0; i <= ticks; ++i) {
+    const double mm = r.lo + i * step;
     svg << "<text x=\"" << r.x(mm) << "\" y=\"" << r.y(r.lo) + 18 << "\" text-anchor=\"middle\">"
         << fixed(mm, 0) << "</text>\n";
     svg << "<text x=\"" << r.x(r.lo) - 8 << "\" y=\"" << r.y(mm) + 4 << "\" text-anchor=\"end\">"

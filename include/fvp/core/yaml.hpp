@@ -5,33 +5,54 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/pose.hpp>
 #include <string>
+#include <type_traits>
 
 namespace fvp {
 
-/// Parses a YAML file; fvp::Error "<file>: no such file" / "<file>: invalid YAML: ...".
+/// Parses a YAML file; fvp::Error "<file>: no such file" / "<file>: invalid YAML: ..."
+/// / "<file>: duplicate key ..." (yaml-cpp keeps both, and lookups see the first).
 YAML::Node loadYamlFile(const std::filesystem::path& file);
 /// Atomically writes `node` (block style) to `file`.
 void writeYamlFile(const std::filesystem::path& file, const YAML::Node& node);
+
+/// A node's text for a message: the scalar, or "<map>"/"<sequence>".
+std::string scalarText(const YAML::Node& node);
 
 /// node[key], which must exist: fvp::Error "<file>: missing key '<key>'" otherwise.
 YAML::Node requireKey(const YAML::Node& node, const std::string& key,
                       const std::filesystem::path& file);
 
 /// node[key] converted to T: fvp::Error naming the file and key when missing
-/// or of the wrong type.
+/// or of the wrong type. Floating-point values must be finite, integers must
+/// fit T (yaml-cpp refuses overflow).
 template <typename T>
 T required(const YAML::Node& node, const std::string& key, const std::filesystem::path& file) {
   const YAML::Node value = requireKey(node, key, file);
+  T result;
   try {
-    return value.as<T>();
+    result = value.as<T>();
   } catch (const YAML::Exception&) {
-    throw Error(file, "key '" + key + "' has the wrong type");
+    throw Error(file, "key '" + key + "' has the wrong type: '" + scalarText(value) + "'");
   }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(result))
+      throw Error(file, "key '" + key + "' is not a finite number: '" + scalarText(value) + "'");
+  }
+  return result;
 }
+
+/// node[key] as a finite number in `range`: fvp::Error naming file, key and value.
+double requiredIn(const YAML::Node& node, const std::string& key, const Range& range,
+                  const std::filesystem::path& file);
+/// The same, or `fallback` when the key is absent.
+double optionalIn(const YAML::Node& node, const std::string& key, double fallback,
+                  const Range& range, const std::filesystem::path& file);
 
 /// node[key] converted to T, or `fallback` when the key is absent.
 template <typename T>

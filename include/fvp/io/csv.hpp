@@ -2,6 +2,7 @@
 // Header-first CSV tables (no quoting: fvp's tables hold numbers only).
 
 #include <filesystem>
+#include <fvp/core/checked_number.hpp>
 #include <string>
 #include <vector>
 
@@ -15,16 +16,21 @@ class CsvTable {
   const std::vector<std::string>& header() const { return header_; }
   const std::vector<std::vector<std::string>>& rows() const { return rows_; }
   std::size_t size() const { return rows_.size(); }
+  const std::filesystem::path& file() const { return file_; }
 
   /// Appends a row; it must have one cell per header column.
   void addRow(std::vector<std::string> cells);
   bool has(const std::string& name) const;
   /// Index of a column; fvp::Error naming `file_` when absent.
   std::size_t column(const std::string& name) const;
-  /// Cell of row `row` in column `name`, parsed as a number; fvp::Error
-  /// naming the file, line and column when it is not one.
+  /// Cell of row `row` in column `name`, parsed as a finite number; fvp::Error
+  /// naming the file, line, column and cell when it is not one (or, given a
+  /// range, when it lies outside it).
   double number(std::size_t row, const std::string& name) const;
+  double number(std::size_t row, const std::string& name, const Range& range) const;
+  /// The same for a whole number that fits an int, optionally in [lo, hi].
   int integer(std::size_t row, const std::string& name) const;
+  int integer(std::size_t row, const std::string& name, int lo, int hi) const;
 
   static CsvTable read(const std::filesystem::path& file,
                        const std::vector<std::string>& required_columns = {});

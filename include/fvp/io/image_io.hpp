@@ -8,6 +8,12 @@
 
 namespace fvp {
 
+/// Largest raster fvp reads (docs/input-limits.md): 16384 a side and 2^26
+/// pixels (the field camera is 1440x1080). Checked from the file's header
+/// before anything is decoded, so a small file cannot claim gigabytes.
+constexpr int kMaxImageSide = 16384;
+constexpr double kMaxImagePixels = 67108864.0;
+
 /// An 8-bit colour image (grey images are expanded to 3 channels).
 cv::Mat readImage(const std::filesystem::path& file);
 void writeImage(const std::filesystem::path& file, const cv::Mat& bgr);
@@ -17,7 +23,14 @@ cv::Mat readMask(const std::filesystem::path& file);
 void writeMask(const std::filesystem::path& file, const cv::Mat& labels);
 
 /// Width and height of an image file, reading only its header where the
-/// format allows (PNG), else the whole image.
+/// format allows (PNG, TIFF), else the whole image.
 cv::Size imageSize(const std::filesystem::path& file);
+
+/// Width and height from the header of a PNG or TIFF file without decoding
+/// it; an empty size for other formats. fvp::Error when the header is corrupt.
+cv::Size headerSize(const std::filesystem::path& file);
+
+/// fvp::Error unless `size` is within the raster limits above.
+void requireRasterLimits(const std::filesystem::path& file, const cv::Size& size);
 
 }  // namespace fvp

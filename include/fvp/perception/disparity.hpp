@@ -39,6 +39,12 @@ struct SgbmOptions {
   /// SGBM matches sensor noise there: on simulator captures 46 % of the points
   /// estimated within 0.6 m lay on empty background; with 12, 3 %.
   double min_brightness = 12;
+
+  /// fvp::Error naming the first field out of its range: num_disparities a
+  /// multiple of 16 in [16, 1024] (OpenCV's cost volume grows with it),
+  /// block_size odd in [1, 51], 0 <= P1 < P2 (or 0), uniqueness in [0, 100],
+  /// speckle window/range >= 0, min_brightness in [0, 255].
+  void validate() const;
 };
 
 /// The defaults with min_disparity chosen for `camera` so that 320

@@ -10,11 +10,17 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <memory>
 
 namespace fvp {
+
+/// Limits of a workspace tree (docs/input-limits.md): voxel edges, metres, and
+/// samples (10^9 take hours on one core; more never finish in a study).
+inline Range workspaceResolutionRange() { return Range::closed(1e-3, 1.0); }
+constexpr long kMaxWorkspaceSamples = 1'000'000'000;
 
 struct WorkspaceOptions {
   std::uint64_t samples = 10'000'000;
