@@ -16,7 +16,9 @@ if [ ${#targets[@]} -eq 0 ]; then
            fuzz_planner_config fuzz_tables fuzz_raster fuzz_octree fuzz_urdf)
 fi
 
-cmake --preset fuzz -DFVP_WERROR=ON > /dev/null
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+cmake --preset fuzz -DFVP_WERROR=ON "${launcher[@]}" > /dev/null
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1

@@ -3,6 +3,8 @@
 # runs the whole test suite with ctest, warnings as errors.
 #   scripts/test.sh            # release build in build/release
 #   FVP_PRESET=asan scripts/test.sh   # AddressSanitizer + UBSan build
+# FVP_CTEST_ARGS runs a subset: ctest selections separated by "|", each run
+# in turn, e.g. "-LE integration|-R integration.bad_input_matrix".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${FVP_PRESET:-release}
@@ -11,4 +13,9 @@ jobs=${FVP_JOBS:-2}
 scripts/install-deps.sh
 cmake --preset "$preset" -DFVP_WERROR=ON
 cmake --build --preset "$preset" -j "$jobs"
-ctest --preset "$preset" -j "$jobs"
+IFS='|' read -r -a selections <<< "${FVP_CTEST_ARGS:-}"
+[ ${#selections[@]} -eq 0 ] && selections=("")
+for selection in "${selections[@]}"; do
+  # shellcheck disable=SC2086  # a selection is several ctest arguments
+  ctest --preset "$preset" -j "$jobs" $selection
+done

@@ -45,6 +45,7 @@ void requireCameraSize(const fs::path& file, const cv::Size& size, const StereoC
 cv::Mat readSized(const fs::path& file, cv::Mat (*read)(const fs::path&), const StereoCamera& cam) {
   if (fs::exists(file)) {
     const cv::Size declared = headerSize(file);
+    requireRasterLimits(file, declared);
     if (!declared.empty()) requireCameraSize(file, declared, cam);
   }
   cv::Mat raster = read(file);

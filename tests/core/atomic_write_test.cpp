@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
@@ -32,6 +33,19 @@ TEST(AtomicWrite, FailedWriteLeavesTheOldFileAndNoTemporary) {
                Error);
   EXPECT_EQ(readText(file), "kept");
   EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator{}), 1);
+}
+
+// A rename would turn a FIFO, device or folder into a regular file.
+TEST(AtomicWrite, RefusesToReplaceANonRegularFile) {
+  const fs::path dir = scratch("special");
+  fs::create_directories(dir / "folder");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  for (const char* name : {"fifo", "folder"}) {
+    EXPECT_THROW(writeTextAtomic(dir / name, "x"), Error) << name;
+  }
+  EXPECT_EQ(fs::status(dir / "fifo").type(), fs::file_type::fifo);
+  EXPECT_TRUE(fs::is_directory(dir / "folder"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 2);
 }
 
 TEST(AtomicWrite, MissingFileIsNamed) {
