@@ -6,11 +6,10 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
+#include <fvp/core/quiet_stderr.hpp>
 #include <fvp/io/disparity_io.hpp>
 #include <fvp/io/image_io.hpp>
 #include <opencv2/imgcodecs.hpp>
-
-#include "quiet_stderr.hpp"
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -99,7 +98,7 @@ cv::Mat readDisparity(const fs::path& file) {
     requireRasterLimits(file, headerSize(file));
     cv::Mat raw;
     {
-      detail::QuietStderr quiet;  // libpng's and libtiff's warnings
+      QuietStderr quiet;  // libpng's and libtiff's warnings
       raw = withFile(file, [&] { return cv::imread(file.string(), cv::IMREAD_UNCHANGED); });
     }
     if (raw.empty())

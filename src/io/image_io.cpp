@@ -3,12 +3,11 @@
 #include <fstream>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
+#include <fvp/core/quiet_stderr.hpp>
 #include <fvp/io/image_io.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "quiet_stderr.hpp"
 
 namespace fvp {
 namespace fs = std::filesystem;
@@ -59,7 +58,7 @@ cv::Mat readRaw(const fs::path& file, int flags) {
   requireRasterLimits(file, headerSize(file));
   cv::Mat image;
   {
-    detail::QuietStderr quiet;  // libpng's warnings
+    QuietStderr quiet;  // libpng's warnings
     image = withFile(file, [&] { return cv::imread(file.string(), flags); });
   }
   if (image.empty()) throw Error(file, "not a readable image (corrupt or unknown format)");

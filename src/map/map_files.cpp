@@ -5,6 +5,7 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/octree_file.hpp>
+#include <fvp/core/quiet_stderr.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/attention_io.hpp>
 #include <fvp/map/frontiers.hpp>
@@ -56,8 +57,10 @@ std::unique_ptr<Tree> readFullTree(const fs::path& path, const std::string& type
                           mapResolutionRange().describe());
   if (header.size == 0) return std::make_unique<Tree>(header.resolution);
   std::istringstream in(bytes);
-  std::unique_ptr<octomap::AbstractOcTree> tree(
-      withFile(path, [&] { return octomap::AbstractOcTree::read(in); }));
+  std::unique_ptr<octomap::AbstractOcTree> tree(withFile(path, [&] {
+    QuietStderr quiet;  // OctoMap's "Reading octree type ..." lines
+    return octomap::AbstractOcTree::read(in);
+  }));
   if (!tree || tree->getTreeType() != type) throw Error(path, "not a readable OctoMap .ot file");
   return std::unique_ptr<Tree>(static_cast<Tree*>(tree.release()));
 }

@@ -5,6 +5,7 @@
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/octree_file.hpp>
+#include <fvp/core/quiet_stderr.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
 #include <fvp/robot/workspace_tree.hpp>
@@ -120,6 +121,7 @@ WorkspaceTree WorkspaceTree::load(const std::filesystem::path& path) {
                           workspaceResolutionRange().describe());
   std::istringstream in(bytes);
   auto tree = std::make_shared<octomap::OcTree>(header.resolution);
+  QuietStderr quiet;  // OctoMap's "Reading binary octree ..." lines
   if (!tree->readBinary(in)) throw Error(path, "not an OctoMap binary (.bt) tree");
   WorkspaceTree workspace(tree->getResolution());
   workspace.tree_ = tree;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
-#include <limits>
 #include <fvp/core/pose.hpp>
+#include <limits>
 
 namespace fvp {
 namespace {

@@ -45,25 +45,22 @@ expect() {
 info=$TOOLS/fvp-info
 
 # --- camera_info: non-finite, zero, overflowing, duplicate keys; blame the right file.
-c=$(fresh cam)
-sed -i 's/data: \[1740, 0, 3.5/data: [.inf, 0, 3.5/' "$c/camera_info/left.yaml"
-expect 1 "cam/camera_info/left.yaml: 'camera_matrix' holds a value that is not finite" "$c" -- "$info" "$c"
-c=$(fresh cam)
-sed -i '/projection_matrix/,$ s/data: \[1740/data: [0/' "$c/camera_info/left.yaml"
-expect 1 "cam/camera_info/left.yaml: projection_matrix: fx and fy must be positive" "$c" -- "$info" "$c"
-c=$(fresh cam)
-sed -i '/projection_matrix/,$ s/-104.4/.nan/' "$c/camera_info/right.yaml"
-expect 1 "cam/camera_info/right.yaml" "$c" -- "$info" "$c"
-c=$(fresh cam)
-sed -i 's/image_width: 8/image_width: 99999999999999999999/' "$c/camera_info/left.yaml"
-expect 1 "cam/camera_info/left.yaml: key 'image_width'" "$c" -- "$info" "$c"
-c=$(fresh cam)
-sed -i 's/image_width: 8/image_width: 30000\nimage_height: 30000/; /image_height: 6/d' \
-  "$c/camera_info/left.yaml" "$c/camera_info/right.yaml"
-expect 1 "cam/camera_info/left.yaml: image size 30000x30000" "$c" -- "$info" "$c"
-c=$(fresh cam)
-printf 'image_width: 9\n' >> "$c/camera_info/left.yaml"
-expect 1 "cam/camera_info/left.yaml: duplicate key 'image_width'" "$c" -- "$info" "$c"
+# camera_case FILE SED WORDS: FILE of a fresh capture edited by SED must be named with WORDS.
+camera_case() {
+  local c
+  c=$(fresh cam)
+  sed -i "$2" "$c/camera_info/$1"
+  expect 1 "cam/camera_info/$1$3" "$c" -- "$info" "$c"
+}
+camera_case left.yaml 's/data: \[1740, 0, 3.5/data: [.inf, 0, 3.5/' \
+  ": 'camera_matrix' holds a value that is not finite"
+camera_case left.yaml '/projection_matrix/,$ s/data: \[1740/data: [0/' \
+  ": projection_matrix: fx and fy must be positive"
+camera_case right.yaml '/projection_matrix/,$ s/-104.4/.nan/' ": 'projection_matrix'"
+camera_case left.yaml 's/image_width: 8/image_width: 99999999999999999999/' ": key 'image_width'"
+camera_case left.yaml 's/image_width: 8/image_width: 30000/; s/image_height: 6/image_height: 30000/' \
+  ": image size 30000x30000"
+camera_case left.yaml '$ a image_width: 9' ": duplicate key 'image_width'"
 
 # --- attention.yaml and poses.
 c=$(fresh att)
@@ -131,7 +128,7 @@ for n in 1048576 7 0; do
     "$TOOLS/fvp-disparity" "$c" --num-disparities "$n"
 done
 expect 2 "--min-radius must be in (0, 10], not '1e300'" "$c" -- "$TOOLS/fvp-target" "$c" --min-radius 1e300
-expect 2 "--radius must be" "$c" -- "$TOOLS/fvp-target" "$c" --radius inf
+expect 2 "--radius wants a finite number" "$c" -- "$TOOLS/fvp-target" "$c" --radius inf
 expect 2 "--tau wants a finite number" "$c" -- "$TOOLS/fvp-associate" "$c" --tau nan
 expect 2 "--tau must be" "$c" -- "$TOOLS/fvp-size" "$c" --tau 0
 expect 2 "--bound must be" "$c" -- "$TOOLS/fvp-register" "$c" --bound 0
@@ -238,7 +235,8 @@ expect 1 "map/map/fine.ot: holds an octree of type OcTree, expected RoiOcTree" "
 sed 's/^res .*/res nan/' "$m/fine.good" > "$m/map/fine.ot"
 expect 1 "map/map/fine.ot: OctoMap header: bad resolution 'nan'" "$m" -- $(plan)
 cp "$m/fine.good" "$m/map/fine.ot"
-sed -i 's/x: 0.0/x: 100/' "$m/map/map.yaml"
+sed -i '/center:/,/z:/ s/x: .*/x: 100/' "$m/map/map.yaml"
+grep -q "x: 100" "$m/map/map.yaml" || fail "map.yaml has no attention centre to move"
 expect 1 "map/map/map.yaml: the Attention Region" "$m" -- $(plan)
 
 # --- planner configs: non-finite and unbounded values.

@@ -36,7 +36,7 @@ expect_failure "a/masks/000001.png: frame 000001 is missing from masks" "$info" 
 
 cp -r "$work/capture" "$work/b"
 printf 'translation: {x: 0, y: 0, z: 0}\nquaternion: {w: .nan, x: 0, y: 0, z: 0}\n' > "$work/b/poses/000001.yaml"
-expect_failure "b/poses/000001.yaml: quaternion is not finite" "$info" "$work/b"
+expect_failure "b/poses/000001.yaml: key 'w' is not a finite number" "$info" "$work/b"
 
 cp -r "$work/capture" "$work/c" && echo "not a png" > "$work/c/images/left/000000.png"
 expect_failure "c/images/left/000000.png" "$info" "$work/c"

@@ -103,7 +103,8 @@ TEST(PoseIo, NanAndZeroQuaternionsAreNamed) {
   const auto dir = scratchDir("pose_err");
   writeTextAtomic(dir / "nan.yaml",
                   "translation: {x: 1, y: 2, z: 3}\nquaternion: {w: .nan, x: 0, y: 0, z: 0}\n");
-  expectError([&] { readPose(dir / "nan.yaml"); }, dir / "nan.yaml", "not finite");
+  expectError([&] { readPose(dir / "nan.yaml"); }, dir / "nan.yaml",
+              "key 'w' is not a finite number");
   writeTextAtomic(dir / "zero.yaml",
                   "translation: {x: 1, y: 2, z: 3}\nquaternion: {w: 0, x: 0, y: 0, z: 0}\n");
   expectError([&] { readPose(dir / "zero.yaml"); }, dir / "zero.yaml", "zero norm");

@@ -1,7 +1,7 @@
 #pragma once
-// Silences the C-level stderr of third-party decoders for one scope: libpng
-// prints "libpng warning: ..." lines itself, and fvp's promise is one line
-// per error. File descriptor 2 is pointed at /dev/null and restored on exit;
+// Silences the stderr of third-party libraries for one scope: libpng prints
+// "libpng warning: ..." lines, OctoMap "Reading octree type ...", and fvp's
+// promise is one line per error. File descriptor 2 is pointed at /dev/null and restored on exit;
 // a mutex keeps two scopes from interleaving their redirections.
 
 #include <fcntl.h>
@@ -11,7 +11,7 @@
 #include <iostream>
 #include <mutex>
 
-namespace fvp::detail {
+namespace fvp {
 
 class QuietStderr {
  public:
@@ -42,4 +42,4 @@ class QuietStderr {
   int saved_ = -1;
 };
 
-}  // namespace fvp::detail
+}  // namespace fvp
