@@ -6,6 +6,7 @@
 #include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/io/csv.hpp>
+#include <limits>
 #include <sstream>
 
 namespace fvp {
@@ -54,6 +55,11 @@ double CsvTable::number(std::size_t row, const std::string& name, const Range& r
   if (!problem.empty())
     throw Error(file_, "line " + std::to_string(row + 2) + ", column '" + name + "': " + problem);
   return value;
+}
+
+double CsvTable::numberOrNan(std::size_t row, const std::string& name) const {
+  if (rows_.at(row)[column(name)] == "nan") return std::numeric_limits<double>::quiet_NaN();
+  return number(row, name);
 }
 
 int CsvTable::integer(std::size_t row, const std::string& name) const {

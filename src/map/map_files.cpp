@@ -138,8 +138,9 @@ void writeMapFiles(const DualMap& map, const fs::path& folder) {
 }
 
 DualMap readMapFiles(const fs::path& folder) {
-  const auto [config, region] = configFromYaml(folder / "map.yaml");
-  DualMap map = withFile(folder / "map.yaml", [&] { return DualMap(region, config); });
+  const std::pair<MapConfig, AttentionRegion> read = configFromYaml(folder / "map.yaml");
+  const MapConfig& config = read.first;
+  DualMap map = withFile(folder / "map.yaml", [&] { return DualMap(read.second, config); });
   std::unique_ptr<octomap::OcTree> coarse;
   if (config.mode == MapMode::Dual) {
     coarse = readFullTree<octomap::OcTree>(folder / "coarse.ot", "OcTree", 1);

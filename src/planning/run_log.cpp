@@ -94,8 +94,8 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     const Eigen::Quaterniond q(table.number(r, "qw"), table.number(r, "qx"), table.number(r, "qy"),
                                table.number(r, "qz"));
     s.pose = makePose(t, q, file.string());
-    s.ig = table.number(r, "ig");
-    s.utility = table.number(r, "utility");
+    s.ig = table.numberOrNan(r, "ig");  // nan: a view chosen without a gain
+    s.utility = table.numberOrNan(r, "utility");
     s.candidates = static_cast<std::size_t>(table.integer(r, "candidates"));
     s.sampled = static_cast<std::size_t>(table.integer(r, "sampled"));
     s.targets = static_cast<std::size_t>(table.integer(r, "targets"));

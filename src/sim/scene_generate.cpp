@@ -348,7 +348,10 @@ class TreeBuilder {
       double phi = rng_.uniform(0, 2 * kPi);
       for (double s = from; s < l; s += params.shoot_spacing * rng_.uniform(0.8, 1.2)) {
         double r;
-        const auto [p, d] = along(shoot, s / l, &r);
+        // Not a structured binding: the lambda below captures p and d, which
+        // C++17 (and clang) only allows for variables.
+        const auto point = along(shoot, s / l, &r);
+        const Vector3d p = point.first, d = point.second;
         phi += 2.4;
         const Vector3d radial = rotate(perpendicular(d), d, phi);
         addClearLeaf([&] {

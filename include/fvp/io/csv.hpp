@@ -28,6 +28,9 @@ class CsvTable {
   /// range, when it lies outside it).
   double number(std::size_t row, const std::string& name) const;
   double number(std::size_t row, const std::string& name, const Range& range) const;
+  /// A finite number, or NaN for the cell "nan": a value that does not apply
+  /// (run.csv's gain of the first view). inf and other text stay errors.
+  double numberOrNan(std::size_t row, const std::string& name) const;
   /// The same for a whole number that fits an int, optionally in [lo, hi].
   int integer(std::size_t row, const std::string& name) const;
   int integer(std::size_t row, const std::string& name, int lo, int hi) const;
