@@ -18,7 +18,8 @@ fi
 
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-cmake --preset fuzz -DFVP_WERROR=ON "${launcher[@]}" > /dev/null
+# Not -Werror: clang warns where GCC (the release and asan presets, -Werror) does not.
+cmake --preset fuzz -DFVP_WERROR=OFF "${launcher[@]}" > /dev/null
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1

@@ -94,7 +94,8 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     const Eigen::Quaterniond q(table.number(r, "qw"), table.number(r, "qx"), table.number(r, "qy"),
                                table.number(r, "qz"));
     s.pose = makePose(t, q, file.string());
-    s.ig = table.numberOrNan(r, "ig");  // nan: a view chosen without a gain
+    // nan: does not apply (a view chosen without a gain, no map yet).
+    s.ig = table.numberOrNan(r, "ig");
     s.utility = table.numberOrNan(r, "utility");
     s.candidates = static_cast<std::size_t>(table.integer(r, "candidates"));
     s.sampled = static_cast<std::size_t>(table.integer(r, "sampled"));
@@ -102,7 +103,7 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     s.rounds = table.integer(r, "rounds");
     s.attempts = table.integer(r, "attempts");
     s.fallback = table.integer(r, "fallback") != 0;
-    s.unknown_m3 = table.number(r, "unknown_m3");
+    s.unknown_m3 = table.numberOrNan(r, "unknown_m3");
     s.render_wall_s = table.number(r, "render_wall_s");
     s.perception_wall_s = table.number(r, "perception_wall_s");
     s.write_wall_s = table.number(r, "write_wall_s");
