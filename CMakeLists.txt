@@ -14,6 +14,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(FVP_BUILD_TESTS "Build the tests" ON)
 option(FVP_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+option(FVP_FUZZ "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -69,3 +70,7 @@ endif()
 
 # The `fvp` Python package (pybind11; option FVP_PYTHON, on when pybind11 is found).
 add_subdirectory(python)
+
+if(FVP_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -18,6 +18,8 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-matplotlib
   # scripts/step-driver.py and the step-loop test read next.yaml.
   python3-yaml
+  # The fuzz preset: clang with libFuzzer (scripts/fuzz.sh).
+  clang libfuzzer-14-dev
 )
 
 missing=()

@@ -45,14 +45,11 @@ std::string exact(double value) {
 // What a trial runs with besides its scene: shared by the harness and the
 // child process that runs one trial.
 void readTrialOptions(const fvp::cli::Args& args, ExperimentOptions& options) {
-  if (args.has("budget")) options.budget_s = args.number("budget");
+  if (args.has("budget")) options.budget_s = args.number("budget", fvp::Range::positive(86400));
   if (args.has("budgets")) options.budgets = budgetList(args.get("budgets"));
   if (args.has("joint-limits")) options.joint_limits = args.get("joint-limits");
-  if (args.has("capture-latency")) {
-    options.capture_latency_s = args.number("capture-latency");
-    if (!(*options.capture_latency_s >= 0) || !std::isfinite(*options.capture_latency_s))
-      throw fvp::cli::UsageError("--capture-latency must be a finite number >= 0");
-  }
+  if (args.has("capture-latency"))
+    options.capture_latency_s = args.number("capture-latency", fvp::Range::nonNegative(3600));
   options.compute_time = args.get("compute-time");
 }
 
@@ -60,10 +57,10 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
   ExperimentOptions options = preset(args.get("preset"));
   if (args.has("methods")) options.methods = splitList(args.get("methods"));
   if (args.has("topologies")) options.topologies = splitList(args.get("topologies"));
-  if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials"));
-  if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs"));
+  if (args.has("trials")) options.trials = static_cast<int>(args.integer("trials", 1, 100000));
+  if (args.has("jobs")) options.jobs = static_cast<int>(args.integer("jobs", 1, 1024));
   readTrialOptions(args, options);
-  options.seed = static_cast<std::uint64_t>(args.integer("seed"));
+  options.seed = static_cast<std::uint64_t>(args.seed("seed"));
   options.keep_frames = args.has("keep-frames");
   if (args.has("shard")) {
     const auto shard = parseShard(args.get("shard"));

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       throw fvp::cli::UsageError("--first-frame must be in 0..999999");
     const double scale = args.number("scale");
     if (!(scale > 0.05 && scale <= 4)) throw fvp::cli::UsageError("--scale must be in (0.05, 4]");
-    const long seed = args.integer("seed");
+    const long seed = args.seed("seed");
     if (seed < 0) throw fvp::cli::UsageError("--seed must not be negative");
 
     const fvp::sim::Scene scene = fvp::sim::readScene(args.get("scene"));
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     options.first_frame = static_cast<int>(first_frame);
     options.render.wind = !args.has("no-wind");
     options.render.noise = !args.has("no-noise");
-    options.render.threads = static_cast<int>(args.integer("threads"));
+    options.render.threads = static_cast<int>(args.integer("threads", 0, 1024));
     if (args.has("robot-base"))
       fvp::writePose(args.get("robot-base"),
                      fvp::sim::sessionRobotBase(scene, fvp::loadSessionRobot(fvp::SessionConfig{}),

@@ -1,6 +1,8 @@
 // fvp-step: one step of a robot-driven session on a capture folder: integrate
 // the new frame, plan the next move, write CAPTURE/next.yaml.
+#include <climits>
 #include <cmath>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/csv.hpp>
@@ -46,11 +48,9 @@ Settings settingsOf(const fvp::cli::Args& args, const fs::path& capture) {
 }
 
 double finiteNumber(const Settings& s, const std::string& name) {
-  char* end = nullptr;
-  const double value = std::strtod(s.at(name).c_str(), &end);
-  if (*end != '\0' || !std::isfinite(value))
-    throw fvp::cli::UsageError("--" + name + " must be a finite number: " + s.at(name));
-  return value;
+  const std::optional<double> value = fvp::parseFinite(s.at(name));
+  if (!value) throw fvp::cli::UsageError("--" + name + " must be a finite number: " + s.at(name));
+  return *value;
 }
 
 fvp::SessionConfig sessionConfig(const Settings& s, const fs::path& capture) {
@@ -58,7 +58,9 @@ fvp::SessionConfig sessionConfig(const Settings& s, const fs::path& capture) {
   config.output = capture;
   config.planner = fvp::loadPlannerConfig(fvp::findPlannerConfig(s.at("planner")));
   config.budget_s = finiteNumber(s, "budget");
-  config.seed = std::stoull(s.at("seed"));
+  const std::optional<long long> seed = fvp::parseInteger(s.at("seed"), 0, LLONG_MAX);
+  if (!seed) throw fvp::cli::UsageError("--seed must be an integer >= 0: " + s.at("seed"));
+  config.seed = static_cast<std::uint64_t>(*seed);
   try {
     config.compute_time = fvp::parseComputeTime(s.at("compute-time"));
   } catch (const fvp::Error& e) {
