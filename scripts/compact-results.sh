@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Copies what re-tabulating and resuming need from an fvp-experiment results
 # folder: each finished trial's metrics.json, sizes.csv, ground_truth.yaml and
-# session.yaml, and the tables and plots; not the maps, poses or logs (about
-# 30 MB per trial). This is how results/paper/ is kept in git.
+# session.yaml, the same of its budget prefixes (budget-<t>/, with prefix.yaml),
+# and the tables, curves and plots; not the maps, poses or logs (about 30 MB
+# per trial). This is how results/ keeps its runs in git.
 #   scripts/compact-results.sh RESULTS DEST
 #   build/release/tools/fvp-experiment --preset paper -o DEST --tabulate   # the same table
 set -euo pipefail
@@ -20,10 +21,19 @@ while read -r metrics; do
   for f in metrics.json sizes.csv ground_truth.yaml session.yaml; do
     [ -f "$src/$trial/$f" ] && cp "$src/$trial/$f" "$dst/$trial/"
   done
+  for prefix in "$src/$trial"/budget-*; do
+    [ -d "$prefix" ] || continue
+    mkdir -p "$dst/$trial/$(basename "$prefix")"
+    for f in metrics.json sizes.csv ground_truth.yaml prefix.yaml; do
+      [ -f "$prefix/$f" ] && cp "$prefix/$f" "$dst/$trial/$(basename "$prefix")/"
+    done
+  done
   count=$((count + 1))
-done < <(cd "$src" && find trials -name metrics.json | sort)
-for f in table.md table.csv trials.csv; do
+done < <(cd "$src" && find trials -mindepth 3 -maxdepth 3 -name metrics.json | sort)
+for f in table.md table.csv trials.csv curves.csv; do
   [ -f "$src/$f" ] && cp "$src/$f" "$dst/"
 done
-[ -d "$src/plots" ] && cp -r "$src/plots" "$dst/"
+for d in plots tables; do
+  [ -d "$src/$d" ] && cp -r "$src/$d" "$dst/"
+done
 echo "compact-results: $count finished trials copied to $dst"
