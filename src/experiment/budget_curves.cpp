@@ -41,7 +41,7 @@ CurvePoint pointOf(const std::string& method, double budget,
 
 // The canvas of a curve plot, px.
 constexpr double kWidth = 640, kHeight = 420;
-constexpr double kLeft = 70, kRight = 150, kTop = 50, kBottom = 55;
+constexpr double kLeft = 70, kRight = 150, kTop = 60, kBottom = 55;
 const char* const kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
@@ -126,16 +126,23 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
       << "version=\"1.1\" width=\"" << kWidth << "\" height=\"" << kHeight << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n<text x=\""
-      << (kLeft + kWidth - kRight) / 2 << "\" y=\"28\" font-size=\"15\" text-anchor=\"middle\">"
+      << kWidth / 2 << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">"
       << (mp ? "Matched percentage" : "Mean absolute percentage error")
-      << " against the time budget (pooled, band: ±1 std over trials)</text>\n";
-  for (int i = 0; i <= 5; ++i) {  // grid and tick labels
-    const double bv = budget_hi * i / 5, vv = value_hi * i / 5;
+      << " against the time budget</text>\n<text x=\"" << kWidth / 2
+      << "\" y=\"40\" text-anchor=\"middle\" fill=\"#666\">pooled over trials; band: ±1 std "
+      << "of the trials</text>\n";
+  std::vector<double> budgets;  // x ticks: the budgets scored
+  for (const CurvePoint& p : points)
+    if (std::find(budgets.begin(), budgets.end(), p.budget_s) == budgets.end())
+      budgets.push_back(p.budget_s);
+  for (const double bv : budgets)
     svg << "<line x1=\"" << x(bv) << "\" y1=\"" << y(0) << "\" x2=\"" << x(bv) << "\" y2=\""
-        << y(value_hi) << "\" stroke=\"#eee\"/>\n<line x1=\"" << x(0) << "\" y1=\"" << y(vv)
-        << "\" x2=\"" << x(budget_hi) << "\" y2=\"" << y(vv) << "\" stroke=\"#eee\"/>\n<text x=\""
-        << x(bv) << "\" y=\"" << y(0) + 18 << "\" text-anchor=\"middle\">" << fixed(bv, 0)
-        << "</text>\n<text x=\"" << x(0) - 8 << "\" y=\"" << y(vv) + 4
+        << y(value_hi) << "\" stroke=\"#eee\"/>\n<text x=\"" << x(bv) << "\" y=\"" << y(0) + 18
+        << "\" text-anchor=\"middle\">" << fixed(bv, 0) << "</text>\n";
+  for (int i = 0; i <= 5; ++i) {  // value grid and labels
+    const double vv = value_hi * i / 5;
+    svg << "<line x1=\"" << x(0) << "\" y1=\"" << y(vv) << "\" x2=\"" << x(budget_hi) << "\" y2=\""
+        << y(vv) << "\" stroke=\"#eee\"/>\n<text x=\"" << x(0) - 8 << "\" y=\"" << y(vv) + 4
         << "\" text-anchor=\"end\">" << fixed(vv, mp ? 0 : 1) << "</text>\n";
   }
   svg << "<text x=\"" << (x(0) + x(budget_hi)) / 2 << "\" y=\"" << kHeight - 15
