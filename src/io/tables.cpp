@@ -71,40 +71,49 @@ std::vector<EllipseRow> readEllipses(const fs::path& file) {
   const auto t = CsvTable::read(file, {"frame", "detection", "cx", "cy", "major_px", "minor_px",
                                        "angle_deg", "disparity_px", "size_mm"});
   const bool has_fill = t.has("fill");
+  const bool has_partial = t.has("partial_mm") && t.has("partial_se_mm");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<EllipseRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
     rows.push_back({t.integer(r, "frame"), t.integer(r, "detection"), t.number(r, "cx"),
                     t.number(r, "cy"), t.number(r, "major_px"), t.number(r, "minor_px"),
                     t.number(r, "angle_deg"), t.number(r, "disparity_px"), t.number(r, "size_mm"),
-                    has_fill ? t.number(r, "fill") : 1.0});
+                    has_fill ? t.number(r, "fill") : 1.0,
+                    has_partial ? t.number(r, "partial_mm") : nan,
+                    has_partial ? t.number(r, "partial_se_mm") : nan});
   return rows;
 }
 
 void writeEllipses(const fs::path& file, const std::vector<EllipseRow>& rows) {
   CsvTable t({"frame", "detection", "cx", "cy", "major_px", "minor_px", "angle_deg", "disparity_px",
-              "size_mm", "fill"});
+              "size_mm", "fill", "partial_mm", "partial_se_mm"});
   for (const auto& e : rows)
     t.addRow({cell(e.frame), cell(e.detection), cell(e.cx), cell(e.cy), cell(e.major_px),
               cell(e.minor_px), cell(e.angle_deg), cell(e.disparity_px), cell(e.size_mm),
-              cell(e.fill)});
+              cell(e.fill), cell(e.partial_mm), cell(e.partial_se_mm)});
   t.write(file);
 }
 
 std::vector<SizeRow> readSizes(const fs::path& file) {
   const auto t =
       CsvTable::read(file, {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
+  const bool has_partial = t.has("partial"), has_se = t.has("se_mm");
   std::vector<SizeRow> rows;
   for (std::size_t r = 0; r < t.size(); ++r)
     rows.push_back({t.integer(r, "fruitlet"), t.number(r, "size_mm"), t.integer(r, "views"),
-                    t.integer(r, "frame"), t.integer(r, "detection"), position(t, r)});
+                    t.integer(r, "frame"), t.integer(r, "detection"), position(t, r),
+                    has_partial && t.integer(r, "partial") != 0,
+                    has_se ? t.number(r, "se_mm") : std::numeric_limits<double>::quiet_NaN()});
   return rows;
 }
 
 void writeSizes(const fs::path& file, const std::vector<SizeRow>& rows) {
-  CsvTable t({"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
+  CsvTable t(
+      {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z", "partial", "se_mm"});
   for (const auto& s : rows)
     t.addRow({cell(s.fruitlet), cell(s.size_mm), cell(s.views), cell(s.frame), cell(s.detection),
-              cell(s.position.x()), cell(s.position.y()), cell(s.position.z())});
+              cell(s.position.x()), cell(s.position.y()), cell(s.position.z()),
+              cell(s.partial ? 1 : 0), cell(s.se_mm)});
   t.write(file);
 }
 

@@ -125,6 +125,13 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
   row.disparity_px = d;
   row.size_mm = 1000.0 * baseline * row.minor_px / d;
   row.fill = pixels / (M_PI / 4 * row.major_px * row.minor_px);
+  const std::optional<PartialFit> partial =
+      fitFreeOutline(freeOutline(labels, disparity, detection, d, outline, options.partial),
+                     outline.size(), options.partial);
+  if (partial) {
+    row.partial_mm = 1000.0 * baseline * (partial->minor_px + options.edge_px) / d;
+    row.partial_se_mm = 1000.0 * baseline * partial->minor_se_px / d;
+  }
   return row;
 }
 

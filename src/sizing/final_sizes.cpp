@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/sizing/final_sizes.hpp>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -8,10 +10,20 @@ namespace fvp {
 
 namespace {
 
+using Views = std::vector<const EllipseRow*>;
+
 struct FruitletViews {
   Eigen::Vector3d position_sum = Eigen::Vector3d::Zero();
   int associated = 0;
-  std::vector<const EllipseRow*> sized;
+  Views sized;
+};
+
+// The size set by one view, and its standard error.
+struct ChosenSize {
+  const EllipseRow* view = nullptr;
+  double size_mm = 0;
+  double se_mm = std::numeric_limits<double>::quiet_NaN();
+  bool partial = false;
 };
 
 // A view of the whole fruitlet: its mask fills its ellipse, which is about
@@ -20,20 +32,78 @@ bool seesItWhole(const EllipseRow& e, const FinalSizeOptions& options) {
   return e.fill >= options.min_fill && e.minor_px >= options.min_aspect * e.major_px;
 }
 
-// The view that sets the size, among those that see the whole fruitlet;
-// nullptr when there is none.
-const EllipseRow* chosenView(std::vector<const EllipseRow*> views,
-                             const FinalSizeOptions& options) {
+// Sorted by `size`, then by (frame, detection) so that ties are deterministic.
+template <typename Size>
+void sortBy(Views& views, Size size) {
+  std::sort(views.begin(), views.end(), [&](const EllipseRow* a, const EllipseRow* b) {
+    if (size(*a) != size(*b)) return size(*a) < size(*b);
+    return std::make_pair(a->frame, a->detection) < std::make_pair(b->frame, b->detection);
+  });
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The whole views (sorted by size) that agree with the median whole view.
+Views consistentViews(const Views& sorted, const FinalSizeOptions& options) {
+  if (!(options.outlier_mads > 0) || sorted.size() < 3) return sorted;
+  std::vector<double> sizes, deviations;
+  for (const EllipseRow* e : sorted) sizes.push_back(e->size_mm);
+  const double centre = median(sizes);
+  for (double s : sizes) deviations.push_back(std::abs(s - centre));
+  const double tolerance =
+      std::max(options.outlier_mads * 1.4826 * median(deviations), options.outlier_floor * centre);
+  Views kept;
+  for (const EllipseRow* e : sorted)
+    if (std::abs(e->size_mm - centre) <= tolerance) kept.push_back(e);
+  return kept;
+}
+
+double standardDeviation(const Views& views) {
+  double mean = 0, squares = 0;
+  for (const EllipseRow* e : views) mean += e->size_mm / views.size();
+  for (const EllipseRow* e : views) squares += (e->size_mm - mean) * (e->size_mm - mean);
+  return std::sqrt(squares / (views.size() - 1));
+}
+
+// Among the whole views, robustly; view == nullptr when there is none.
+ChosenSize wholeSize(Views views, const FinalSizeOptions& options) {
   views.erase(std::remove_if(views.begin(), views.end(),
                              [&](const EllipseRow* e) { return !seesItWhole(*e, options); }),
               views.end());
-  if (views.empty()) return nullptr;
-  // Sorted by size, then by (frame, detection) so that ties are deterministic.
-  std::sort(views.begin(), views.end(), [](const EllipseRow* a, const EllipseRow* b) {
-    if (a->size_mm != b->size_mm) return a->size_mm < b->size_mm;
-    return std::make_pair(a->frame, a->detection) < std::make_pair(b->frame, b->detection);
-  });
-  return options.aggregate == SizeAggregate::Largest ? views.back() : views[views.size() / 2];
+  if (views.empty()) return {};
+  sortBy(views, [](const EllipseRow& e) { return e.size_mm; });
+  const Views kept = consistentViews(views, options);
+  ChosenSize chosen;
+  chosen.view = options.aggregate == SizeAggregate::Largest ? kept.back() : kept[kept.size() / 2];
+  chosen.size_mm = chosen.view->size_mm;
+  // One view has no spread: its own fit's error stands in.
+  chosen.se_mm = kept.size() >= 2 ? standardDeviation(kept) : chosen.view->partial_se_mm;
+  return chosen;
+}
+
+// The median partial fit of the best views, those of the smallest relative
+// error; view == nullptr when no view has a partial fit.
+ChosenSize partialSize(Views views, const FinalSizeOptions& options) {
+  views.erase(std::remove_if(views.begin(), views.end(),
+                             [](const EllipseRow* e) {
+                               return !(std::isfinite(e->partial_mm) && e->partial_mm > 0 &&
+                                        std::isfinite(e->partial_se_mm));
+                             }),
+              views.end());
+  if (views.empty() || options.partial_views <= 0) return {};
+  sortBy(views, [](const EllipseRow& e) { return e.partial_se_mm / e.partial_mm; });
+  views.resize(std::min<std::size_t>(views.size(), options.partial_views));
+  sortBy(views, [](const EllipseRow& e) { return e.partial_mm; });
+  ChosenSize chosen;
+  chosen.view = views[views.size() / 2];
+  chosen.size_mm = chosen.view->partial_mm;
+  chosen.se_mm = chosen.view->partial_se_mm;
+  chosen.partial = true;
+  return chosen;
 }
 
 }  // namespace
@@ -60,15 +130,18 @@ std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
 
   std::vector<SizeRow> sizes;
   for (const auto& [fruitlet, views] : fruitlets) {
-    const EllipseRow* view = chosenView(views.sized, options);
-    if (!view) continue;
+    ChosenSize chosen = wholeSize(views.sized, options);
+    if (!chosen.view) chosen = partialSize(views.sized, options);
+    if (!chosen.view) continue;
     SizeRow row;
     row.fruitlet = fruitlet;
-    row.size_mm = view->size_mm;
+    row.size_mm = chosen.size_mm;
     row.views = static_cast<int>(views.sized.size());
-    row.frame = view->frame;
-    row.detection = view->detection;
+    row.frame = chosen.view->frame;
+    row.detection = chosen.view->detection;
     row.position = views.position_sum / views.associated;
+    row.partial = chosen.partial;
+    row.se_mm = chosen.se_mm;
     sizes.push_back(row);
   }
   return sizes;

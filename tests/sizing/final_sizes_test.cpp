@@ -63,6 +63,7 @@ TEST(FinalSizes, OnlyViewsThatFillTheirEllipseSetTheSize) {
   EXPECT_EQ(sizes[0].frame, 2);
   FinalSizeOptions off;
   off.min_fill = 0;
+  off.outlier_mads = 0;  // the merged 13 mm view would be an outlier of the other two
   const std::vector<SizeRow> ungated = finalSizes(associations, positions, ellipses, off);
   ASSERT_EQ(ungated.size(), 2u);
   EXPECT_DOUBLE_EQ(ungated[0].size_mm, 13.0);

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <limits>
 #include <vector>
 
 namespace fvp {
@@ -37,15 +38,24 @@ struct EllipseRow {  // ellipses.csv
   /// mask holds more than one (two touching fruitlets of one colour, a stray
   /// fragment). Optional column; 1 when absent.
   double fill = 1;
+  /// The size from an ellipse fitted only to the outline that is not an
+  /// occlusion edge (fitDetectionEllipse), and its standard error from the
+  /// fit residual; NaN when not fitted. Optional columns; NaN when absent.
+  double partial_mm = std::numeric_limits<double>::quiet_NaN();
+  double partial_se_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
-struct SizeRow {  // sizes.csv: fruitlet,size_mm,views,frame,detection,x,y,z
+struct SizeRow {  // sizes.csv: fruitlet,size_mm,views,frame,detection,x,y,z,partial,se_mm
   int fruitlet = 0;
   double size_mm = 0;
   int views = 0;
   int frame = 0;  // the view that set the size
   int detection = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, metres, registered
+  /// Sized from partial views (never seen whole). Optional column; 0 when absent.
+  bool partial = false;
+  /// Standard error of size_mm. Optional column; NaN when absent.
+  double se_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Metrics {  // metrics.json

@@ -6,6 +6,7 @@
 // the axes corrected for the pixel-centre hull's inward bias (edge_px).
 
 #include <fvp/io/tables.hpp>
+#include <fvp/sizing/partial_fit.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -26,11 +27,14 @@ struct EllipseOptions {
   /// 0.33 at 25-30 px, 0.31 at 40, 0.25 at 50-60 and 0.22 at 80 (-1.3 % for
   /// a 7 mm fruitlet at 0.45 m). 0.3 px leaves under 0.8 % from 20 px up.
   double edge_px = 0.3;
+  /// The fit to the outline that is not an occlusion edge (partial_mm).
+  PartialFitOptions partial;
 };
 
 /// The ellipse and size of detection `detection` of `labels` (CV_16UC1 or
 /// CV_8UC1), with `disparity` (CV_32FC1, same size, invalid <= 0 or NaN) and
-/// the stereo baseline in metres. std::nullopt when the mask has fewer than
+/// the stereo baseline in metres, with the partial fit (partial_mm,
+/// partial_se_mm; NaN when it cannot be fitted). std::nullopt when the mask has fewer than
 /// min_pixels pixels or no valid disparity. Throws fvp::Error on bad images.
 std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::Mat& disparity,
                                               int detection, double baseline,

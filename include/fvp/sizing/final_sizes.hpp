@@ -35,14 +35,29 @@ struct FinalSizeOptions {
   /// within 5 % on 334 paper-preset trials the ratio was at least 0.825.
   /// 0 turns the gate off.
   double min_aspect = 0.8;
+  /// Whole views that disagree with the fruitlet's other whole views do not
+  /// set the size (docs/sizing.md): a view farther from the median whole
+  /// view than outlier_mads scaled MADs (1.4826 MAD, the normal sigma) and
+  /// than outlier_floor of the median is dropped, then `aggregate` picks
+  /// among the rest. A wrongly associated whole view of a bigger neighbour
+  /// is whole, so the fill and aspect gates cannot catch it; this does, as
+  /// long as the fruitlet's own whole views are the majority. 0 turns it off.
+  double outlier_mads = 3.0;
+  double outlier_floor = 0.05;
+  /// A fruitlet never seen whole is sized from the partial fits
+  /// (EllipseRow::partial_mm) of its best partial_views views, those of the
+  /// smallest relative standard error: the median of their sizes. 0: not
+  /// sized.
+  int partial_views = 3;
 };
 
 /// One row per fruitlet of `associations` that has at least one sized view
 /// (an ellipse row with the same frame and detection) passing min_fill and
-/// min_aspect,
-/// ascending by fruitlet:
-/// the aggregated size, the number of sized views, the view that set the size,
-/// and the mean registered position of the fruitlet's associated detections
+/// min_aspect, or else a partial fit (partial = true), ascending by fruitlet:
+/// the aggregated size, its standard error (the standard deviation of the
+/// consistent whole views, or with one whole view or for a partial size its
+/// fit's), the number of sized views, the view that set the size, and the
+/// mean registered position of the fruitlet's associated detections
 /// (`positions[i]` is the position of `associations[i]`).
 std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,

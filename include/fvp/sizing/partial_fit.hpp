@@ -1,0 +1,49 @@
+#pragma once
+// An ellipse fitted only to the part of a mask's outline that is the
+// fruitlet's own silhouette (docs/sizing.md "Partial views"): an outline
+// point next to a nearer surface (a larger disparity, another fruitlet's mask
+// that is not behind, or the image border) is an occlusion edge, where the
+// mask ends because something hides the fruitlet, and is left out.
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+namespace fvp {
+
+struct PartialFitOptions {
+  /// An outline point is an occlusion edge when an occluder lies this close, pixels.
+  int occlusion_radius_px = 2;
+  /// A neighbour is nearer when its disparity exceeds the outline point's own
+  /// by this share: the silhouette of a 10 mm fruitlet at 0.45 m lies about
+  /// 1 % of the depth behind its front, a leaf that hides it is in front.
+  double nearer_fraction = 0.01;
+  /// Fewer free outline points than this share of the outline are not fitted.
+  double min_free = 0.3;
+};
+
+struct PartialFit {
+  double major_px = 0, minor_px = 0;  // full axes, pixels
+  double minor_se_px = 0;             // standard error of minor_px from the fit residual
+  int free_points = 0;                // outline points that are not occlusion edges
+};
+
+/// The points of `outline` (pixel centres of the mask's boundary, image
+/// coordinates) that are not occlusion edges of detection `detection` of
+/// `labels` (CV_16UC1 or CV_8UC1) with `disparity` (CV_32FC1; invalid <= 0
+/// or NaN). `mask_disparity` stands in for an outline point without a valid
+/// disparity of its own.
+std::vector<cv::Point2f> freeOutline(const cv::Mat& labels, const cv::Mat& disparity, int detection,
+                                     double mask_disparity, const std::vector<cv::Point2f>& outline,
+                                     const PartialFitOptions& options = {});
+
+/// The ellipse through the convex hull of the free outline points
+/// (cv::fitEllipseDirect, which always returns an ellipse, even on an arc)
+/// and the standard error of its minor axis, sigma^2 (J^T J)^-1 of its
+/// radial residuals; std::nullopt when fewer than min_free of the
+/// `outline_points` or than five hull points are free.
+std::optional<PartialFit> fitFreeOutline(const std::vector<cv::Point2f>& free_points,
+                                         std::size_t outline_points,
+                                         const PartialFitOptions& options = {});
+
+}  // namespace fvp
