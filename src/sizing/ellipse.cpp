@@ -129,7 +129,7 @@ std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::M
       fitFreeOutline(freeOutline(labels, disparity, detection, d, outline, options.partial),
                      outline.size(), options.partial);
   if (partial) {
-    row.partial_mm = 1000.0 * baseline * (partial->minor_px + options.edge_px) / d;
+    row.partial_mm = 1000.0 * baseline * partial->minor_px / d;
     row.partial_se_mm = 1000.0 * baseline * partial->minor_se_px / d;
   }
   return row;

@@ -30,10 +30,12 @@ bool occludes(const cv::Mat& labels, const cv::Mat& disparity, int detection, in
   return label != 0 && !(validDisparity(d) && d < own * (1 - nearer_fraction));
 }
 
-// Distance from a point to the ellipse along the ray from its centre; p is
-// the centre x, y, the semi-axes along the box's width and height, and the
+// Centre x, y, the semi-axes along the box's width and height, and the
 // box's angle in radians.
-double radialResidual(const Eigen::Matrix<double, 5, 1>& p, const cv::Point2f& point) {
+using Parameters = Eigen::Matrix<double, 5, 1>;
+
+// Distance from a point to the ellipse along the ray from its centre.
+double radialResidual(const Parameters& p, const cv::Point2f& point) {
   const double c = std::cos(p[4]), s = std::sin(p[4]);
   const double dx = point.x - p[0], dy = point.y - p[1];
   const double u = c * dx + s * dy, v = -s * dx + c * dy;
@@ -41,35 +43,67 @@ double radialResidual(const Eigen::Matrix<double, 5, 1>& p, const cv::Point2f& p
   return q > 0 ? std::hypot(u, v) * (1 - 1 / q) : -std::min(p[2], p[3]);
 }
 
-// Standard error of the full minor axis: sigma^2 (J^T J)^-1 of the radial
-// residuals, J by central differences. Infinite when the points do not fix
-// the ellipse.
-double minorAxisError(const cv::RotatedRect& box, const std::vector<cv::Point2f>& points) {
+struct Linearised {
+  Eigen::VectorXd residuals;
+  Eigen::MatrixXd jacobian;  // by central differences
+};
+
+Linearised linearise(const Parameters& p, const std::vector<cv::Point2f>& points) {
   const int n = static_cast<int>(points.size());
-  if (n <= 5) return std::numeric_limits<double>::infinity();
-  Eigen::Matrix<double, 5, 1> p;
-  const bool width_minor = box.size.width <= box.size.height;
-  p << box.center.x, box.center.y, box.size.width / 2.0, box.size.height / 2.0,
-      box.angle * M_PI / 180.0;
-  Eigen::MatrixXd jacobian(n, 5);
-  double squares = 0;
+  Linearised l{Eigen::VectorXd(n), Eigen::MatrixXd(n, 5)};
   for (int i = 0; i < n; ++i) {
-    const double r = radialResidual(p, points[i]);
-    squares += r * r;
+    l.residuals[i] = radialResidual(p, points[i]);
     for (int k = 0; k < 5; ++k) {
       const double h = k == 4 ? 1e-5 : 1e-4;
-      Eigen::Matrix<double, 5, 1> plus = p, minus = p;
+      Parameters plus = p, minus = p;
       plus[k] += h;
       minus[k] -= h;
-      jacobian(i, k) =
+      l.jacobian(i, k) =
           (radialResidual(plus, points[i]) - radialResidual(minus, points[i])) / (2 * h);
     }
   }
-  const double sigma2 = squares / (n - 5);
-  const Eigen::Matrix<double, 5, 5> normal = jacobian.transpose() * jacobian;
+  return l;
+}
+
+// The geometric fit from the direct (algebraic) one: on an arc an algebraic
+// fit comes out small (a 7 mm fruitlet 40 % hidden, 6-8 % under), the least
+// squares of the radial distances does not. Levenberg-Marquardt.
+Parameters refineGeometric(Parameters p, const std::vector<cv::Point2f>& points) {
+  double damping = 1e-3;
+  Linearised l = linearise(p, points);
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    Eigen::Matrix<double, 5, 5> normal = l.jacobian.transpose() * l.jacobian;
+    normal.diagonal() *= 1 + damping;
+    const Parameters step = normal.ldlt().solve(-l.jacobian.transpose() * l.residuals);
+    const Parameters next = p + step;
+    if (!(next[2] > 0 && next[3] > 0)) {
+      damping *= 10;
+      continue;
+    }
+    const Linearised at_next = linearise(next, points);
+    if (at_next.residuals.squaredNorm() < l.residuals.squaredNorm()) {
+      p = next;
+      l = at_next;
+      damping /= 10;
+      if (step.norm() < 1e-6) break;
+    } else {
+      damping *= 10;
+    }
+  }
+  return p;
+}
+
+// Standard error of the full minor axis: sigma^2 (J^T J)^-1 of the radial
+// residuals. Infinite when the points do not fix the ellipse.
+double minorAxisError(const Parameters& p, const std::vector<cv::Point2f>& points) {
+  const int n = static_cast<int>(points.size());
+  if (n <= 5) return std::numeric_limits<double>::infinity();
+  const Linearised l = linearise(p, points);
+  const double sigma2 = l.residuals.squaredNorm() / (n - 5);
+  const Eigen::Matrix<double, 5, 5> normal = l.jacobian.transpose() * l.jacobian;
   Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(normal);
   if (!lu.isInvertible()) return std::numeric_limits<double>::infinity();
-  const int minor = width_minor ? 2 : 3;
+  const int minor = p[2] <= p[3] ? 2 : 3;
   return 2 * std::sqrt(sigma2 * lu.inverse()(minor, minor));
 }
 
@@ -102,17 +136,20 @@ std::optional<PartialFit> fitFreeOutline(const std::vector<cv::Point2f>& free_po
   if (free_points.size() < 5 ||
       static_cast<double>(free_points.size()) < options.min_free * outline_points)
     return std::nullopt;
-  // The hull keeps the outer edge, as the whole-mask fit does, so that both
-  // share its edge bias; on an arc it adds no points along the cut.
-  std::vector<cv::Point2f> hull;
-  cv::convexHull(free_points, hull);
-  if (hull.size() < 5) return std::nullopt;
-  const cv::RotatedRect box = cv::fitEllipseDirect(hull);
+  // On every free boundary point, not their hull: the hull of an arc's
+  // pixel centres keeps few points, and its fit wanders with where they fall
+  // (a 7 mm fruitlet 40 % hidden: -6 to -8 %, against -2 to -6 % before the
+  // edge correction).
+  const cv::RotatedRect box = cv::fitEllipseDirect(free_points);
   if (!(box.size.width > 0 && box.size.height > 0)) return std::nullopt;
+  Parameters p;
+  p << box.center.x, box.center.y, box.size.width / 2.0, box.size.height / 2.0,
+      box.angle * M_PI / 180.0;
+  p = refineGeometric(p, free_points);
   PartialFit fit;
-  fit.major_px = std::max(box.size.width, box.size.height);
-  fit.minor_px = std::min(box.size.width, box.size.height);
-  fit.minor_se_px = minorAxisError(box, hull);
+  fit.major_px = 2 * std::max(p[2], p[3]) + options.edge_px;
+  fit.minor_px = 2 * std::min(p[2], p[3]) + options.edge_px;
+  fit.minor_se_px = minorAxisError(p, free_points);
   fit.free_points = static_cast<int>(free_points.size());
   if (!std::isfinite(fit.minor_px) || !std::isfinite(fit.minor_se_px)) return std::nullopt;
   return fit;

@@ -93,6 +93,7 @@ TEST(FinalSizes, FlatSliversDoNotSetTheSize) {
   EXPECT_DOUBLE_EQ(sizes[0].size_mm, 9.3);
   FinalSizeOptions off;
   off.min_aspect = 0;
+  off.outlier_mads = 0;  // 9.9 mm would be an outlier of the two whole views
   const std::vector<SizeRow> ungated = finalSizes(associations, positions, ellipses, off);
   ASSERT_EQ(ungated.size(), 2u);
   EXPECT_DOUBLE_EQ(ungated[0].size_mm, 9.9);

@@ -20,10 +20,16 @@ struct PartialFitOptions {
   double nearer_fraction = 0.01;
   /// Fewer free outline points than this share of the outline are not fitted.
   double min_free = 0.3;
+  /// Added to both fitted axes, pixels: boundary pixel centres lie inside
+  /// the edge of a shape rasterised by pixel centres. Unoccluded ray-cast
+  /// 7 and 10 mm fruitlets at 0.45 m (27 and 39 px) came out 0.82 and
+  /// 0.92 px short of their diameter without it (the disparity's own -0.6 %
+  /// taken out), twice the pixel-centre hull's bias (EllipseOptions::edge_px).
+  double edge_px = 0.9;
 };
 
 struct PartialFit {
-  double major_px = 0, minor_px = 0;  // full axes, pixels
+  double major_px = 0, minor_px = 0;  // full axes, pixels, edge_px added
   double minor_se_px = 0;             // standard error of minor_px from the fit residual
   int free_points = 0;                // outline points that are not occlusion edges
 };
@@ -37,11 +43,11 @@ std::vector<cv::Point2f> freeOutline(const cv::Mat& labels, const cv::Mat& dispa
                                      double mask_disparity, const std::vector<cv::Point2f>& outline,
                                      const PartialFitOptions& options = {});
 
-/// The ellipse through the convex hull of the free outline points
-/// (cv::fitEllipseDirect, which always returns an ellipse, even on an arc)
-/// and the standard error of its minor axis, sigma^2 (J^T J)^-1 of its
-/// radial residuals; std::nullopt when fewer than min_free of the
-/// `outline_points` or than five hull points are free.
+/// The ellipse through the free outline points, their least squares radial
+/// distances (Levenberg-Marquardt from cv::fitEllipseDirect, which always
+/// returns an ellipse, even on an arc), and the standard error of its minor
+/// axis, sigma^2 (J^T J)^-1 of the radial residuals; std::nullopt when fewer
+/// than min_free of the `outline_points` or than five points are free.
 std::optional<PartialFit> fitFreeOutline(const std::vector<cv::Point2f>& free_points,
                                          std::size_t outline_points,
                                          const PartialFitOptions& options = {});
