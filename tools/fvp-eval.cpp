@@ -2,6 +2,7 @@
 // (metrics.json, sizes.svg), and their pooled metrics.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fvp/core/atomic_write.hpp>
 #include <fvp/sizing/pipeline.hpp>
@@ -42,6 +43,24 @@ std::string describeCentres(const fvp::Evaluation& evaluation) {
   return text;
 }
 
+// The metrics without the partial sizes, and how often the truth lies within
+// two standard errors of the size.
+std::string describePartialAndErrors(const fvp::Evaluation& evaluation) {
+  const fvp::Metrics whole = fvp::metricsOf(fvp::wholeViewsOnly(evaluation));
+  const fvp::Coverage coverage = fvp::coverageOf(evaluation, 2);
+  const auto percent = [](double value) {
+    if (!std::isfinite(value)) return std::string("n/a");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f%%", value);
+    return std::string(text);
+  };
+  return "without the " + std::to_string(evaluation.sized_partial) + " partial sizes: MP " +
+         percent(whole.mp) + "  MAPE " + percent(whole.mape) +
+         "\n  truth within +-2 SE: " + std::to_string(coverage.within) + " of " +
+         std::to_string(coverage.with_se) + " sizes with a standard error (" +
+         percent(100 * coverage.share()) + ")";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,7 +69,9 @@ int main(int argc, char** argv) {
         "fvp-eval", "CAPTURE... [options]",
         "Matches each capture's sized fruitlets (sizes.csv) one-to-one to the true\n"
         "ones (minimum total centre distance, pairs within the gate) and writes\n"
-        "metrics.json (MP, MAE, MAPE, R2) and sizes.svg (predicted vs true). With\n"
+        "metrics.json (MP, MAE, MAPE, R2) and sizes.svg (predicted vs true). It\n"
+        "also prints MP and MAPE without the partial sizes (fruitlets never seen\n"
+        "whole) and how often the truth lies within +-2 standard errors. With\n"
         "several captures it also prints the metrics of all matches pooled, as\n"
         "Table I pools its trials.");
     args.positionals("CAPTURE...", 1, -1, "capture folders with sizes.csv")
@@ -76,7 +97,8 @@ int main(int argc, char** argv) {
           const fvp::GroundTruth truth = shared_truth ? *shared_truth : ws.capture().groundTruth();
           evaluations.push_back(fvp::writeEvaluationStep(ws, truth, match));
           std::cout << folder.string() << ": "
-                    << fvp::describeMetrics(fvp::metricsOf(evaluations.back())) << "\n";
+                    << fvp::describeMetrics(fvp::metricsOf(evaluations.back())) << "\n  "
+                    << describePartialAndErrors(evaluations.back()) << "\n";
           if (args.has("list")) {
             printMatches(truth, evaluations.back());
             std::cout << "  " << describeCentres(evaluations.back()) << "\n";
@@ -86,7 +108,7 @@ int main(int argc, char** argv) {
       const fvp::Evaluation pooled = fvp::poolEvaluations(evaluations);
       std::cout << "pooled over " << evaluations.size()
                 << " captures: " << fvp::describeMetrics(fvp::metricsOf(pooled)) << "\n  "
-                << describeCentres(pooled) << "\n";
+                << describePartialAndErrors(pooled) << "\n  " << describeCentres(pooled) << "\n";
       if (args.has("pooled")) {
         const std::filesystem::path dir = args.get("pooled");
         fvp::writeMetrics(dir / "metrics.json", fvp::metricsOf(pooled));

@@ -14,6 +14,7 @@ Evaluation evaluateSizes(const std::vector<SizeRow>& sizes, const GroundTruth& t
   Evaluation evaluation;
   evaluation.ground_truth = static_cast<int>(fruitlets.size());
   evaluation.sized = static_cast<int>(sizes.size());
+  for (const SizeRow& s : sizes) evaluation.sized_partial += s.partial;
   if (sizes.empty() || fruitlets.empty()) return evaluation;
 
   // A pair beyond the gate costs more than any set of pairs within it, so
@@ -32,7 +33,8 @@ Evaluation evaluateSizes(const std::vector<SizeRow>& sizes, const GroundTruth& t
     const int j = assigned[i];
     if (j < 0 || cost(i, j) >= forbidden) continue;
     evaluation.matches.push_back({sizes[i].fruitlet, fruitlets[j].id, sizes[i].size_mm,
-                                  fruitlets[j].diameter_mm, cost(i, j)});
+                                  fruitlets[j].diameter_mm, cost(i, j), sizes[i].partial,
+                                  sizes[i].se_mm});
   }
   return evaluation;
 }
@@ -94,8 +96,34 @@ Evaluation poolEvaluations(const std::vector<Evaluation>& evaluations) {
     pooled.matches.insert(pooled.matches.end(), e.matches.begin(), e.matches.end());
     pooled.ground_truth += e.ground_truth;
     pooled.sized += e.sized;
+    pooled.sized_partial += e.sized_partial;
   }
   return pooled;
+}
+
+Evaluation wholeViewsOnly(const Evaluation& evaluation) {
+  Evaluation whole = evaluation;
+  whole.matches.clear();
+  for (const SizeMatch& m : evaluation.matches)
+    if (!m.partial) whole.matches.push_back(m);
+  whole.sized -= evaluation.sized_partial;
+  whole.sized_partial = 0;
+  return whole;
+}
+
+double Coverage::share() const {
+  return with_se > 0 ? static_cast<double>(within) / with_se
+                     : std::numeric_limits<double>::quiet_NaN();
+}
+
+Coverage coverageOf(const Evaluation& evaluation, double k) {
+  Coverage coverage;
+  for (const SizeMatch& m : evaluation.matches) {
+    if (!std::isfinite(m.se_mm)) continue;
+    ++coverage.with_se;
+    coverage.within += std::abs(m.predicted_mm - m.true_mm) <= k * m.se_mm;
+  }
+  return coverage;
 }
 
 }  // namespace fvp

@@ -154,3 +154,37 @@ TEST(Hungarian, EdgeCases) {
 
 }  // namespace
 }  // namespace fvp
+
+namespace fvp {
+namespace {
+
+// Sizes 10 (whole, se 0.4: error 1 outside 2 SE), 8.4 (partial, se 0.3:
+// error 0.4 within), 12 (whole, no se), and a spurious partial one; four
+// true fruitlets.
+TEST(Metrics, WithoutPartialSizesAndWithinTwoStandardErrors) {
+  GroundTruth gt;
+  gt.fruitlets = {truth(1, 9, 0), truth(2, 8, 0.05), truth(3, 12, 0.1), truth(4, 9, 0.2)};
+  std::vector<SizeRow> sizes = {sized(0, 10, 0), sized(1, 8.4, 0.05), sized(2, 12, 0.1),
+                                sized(3, 9, 0.4)};
+  sizes[0].se_mm = 0.4;
+  sizes[1].partial = sizes[3].partial = true;
+  sizes[1].se_mm = 0.3;
+  const Evaluation e = evaluateSizes(sizes, gt);
+  EXPECT_EQ(e.sized_partial, 2);
+  const Metrics all = metricsOf(e);
+  EXPECT_DOUBLE_EQ(all.mp, 75);
+  EXPECT_EQ(all.spurious, 1);
+  const Metrics whole = metricsOf(wholeViewsOnly(e));
+  EXPECT_DOUBLE_EQ(whole.mp, 50);
+  EXPECT_EQ(whole.spurious, 0);
+  EXPECT_DOUBLE_EQ(whole.mape, (100.0 / 9 + 0) / 2);
+  const Coverage coverage = coverageOf(e, 2);
+  EXPECT_EQ(coverage.with_se, 2);
+  EXPECT_EQ(coverage.within, 1);
+  EXPECT_DOUBLE_EQ(coverage.share(), 0.5);
+  EXPECT_EQ(poolEvaluations({e, e}).sized_partial, 4);
+  EXPECT_TRUE(std::isnan(coverageOf(Evaluation{}).share()));
+}
+
+}  // namespace
+}  // namespace fvp

@@ -8,6 +8,7 @@
 
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/tables.hpp>
+#include <limits>
 #include <vector>
 
 namespace fvp {
@@ -21,14 +22,17 @@ struct SizeMatch {
   int truth_id = 0;  // ground-truth id
   double predicted_mm = 0;
   double true_mm = 0;
-  double distance = 0;  // metres
+  double distance = 0;   // metres
+  bool partial = false;  // sized from partial views
+  double se_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The matches of one capture, with the counts needed to pool captures.
 struct Evaluation {
   std::vector<SizeMatch> matches;
-  int ground_truth = 0;  // true fruitlets
-  int sized = 0;         // sized fruitlets
+  int ground_truth = 0;   // true fruitlets
+  int sized = 0;          // sized fruitlets
+  int sized_partial = 0;  // of which sized from partial views
 };
 
 /// Matches `sizes` to `truth`: the largest number of pairs within the gate,
@@ -47,6 +51,19 @@ Evaluation poolEvaluations(const std::vector<Evaluation>& evaluations);
 inline Metrics pooledMetrics(const std::vector<Evaluation>& evaluations) {
   return metricsOf(poolEvaluations(evaluations));
 }
+
+/// The evaluation without the partial sizes: as if fruitlets never seen
+/// whole had not been sized (the paper's sizing).
+Evaluation wholeViewsOnly(const Evaluation& evaluation);
+
+/// How often the truth lies within +-k standard errors of the size, over the
+/// matches with a finite standard error.
+struct Coverage {
+  int with_se = 0;       // matches with a finite se_mm
+  int within = 0;        // of which |predicted - true| <= k se_mm
+  double share() const;  // within / with_se, NaN when none has one
+};
+Coverage coverageOf(const Evaluation& evaluation, double k = 2);
 
 /// Least-squares line predicted = intercept + slope * true over the matches;
 /// all NaN with fewer than two matches or no spread in the true sizes.
