@@ -32,6 +32,8 @@ py::dict sizeRowDict(const SizeRow& row) {
   d["x"] = row.position.x();
   d["y"] = row.position.y();
   d["z"] = row.position.z();
+  d["partial"] = row.partial ? 1 : 0;
+  d["se_mm"] = row.se_mm;
   return d;
 }
 
@@ -43,6 +45,8 @@ SizeRow sizeRowFromDict(const py::handle& d) {
   row.frame = d.contains("frame") ? d["frame"].cast<int>() : 0;
   row.detection = d.contains("detection") ? d["detection"].cast<int>() : 0;
   row.position = {d["x"].cast<double>(), d["y"].cast<double>(), d["z"].cast<double>()};
+  row.partial = d.contains("partial") && d["partial"].cast<bool>();
+  if (d.contains("se_mm")) row.se_mm = d["se_mm"].cast<double>();
   return row;
 }
 
@@ -198,6 +202,8 @@ py::object fitEllipseBinding(const Image<std::uint16_t>& mask, const Image<float
   d["disparity_px"] = row->disparity_px;
   d["size_mm"] = row->size_mm;
   d["fill"] = row->fill;
+  d["partial_mm"] = row->partial_mm;
+  d["partial_se_mm"] = row->partial_se_mm;
   return std::move(d);
 }
 
@@ -250,8 +256,9 @@ void bindSizing(py::module_& m) {
 association, an ellipse per associated mask and each fruitlet's size.
 
 Returns one dict per fruitlet with the columns of sizes.csv: fruitlet, size_mm,
-views, frame, detection (the view that set the size) and x, y, z (registered
-position, world, metres). Tables already in the folder (centroids.csv, ...) are
+views, frame, detection (the view that set the size), x, y, z (registered
+position, world, metres), partial (1: sized from partial views) and se_mm (its
+standard error, NaN when unknown). Tables already in the folder (centroids.csv, ...) are
 used as fvp-size uses them; redo=True recomputes them. Nothing is written
 unless write=True (then into `out`, default the folder, as fvp-size --out).
 
@@ -288,7 +295,8 @@ when dropped. Releases the GIL. Keywords (tau: edge distance, metres):
 mask: H x W labels (any integer or bool dtype; with detection=None every
 nonzero pixel is the detection); disparity: H x W float, pixels, <= 0 or NaN
 invalid; baseline: metres. Returns a dict with the columns of ellipses.csv
-(cx, cy, major_px, minor_px, angle_deg, disparity_px, size_mm, fill), or None
+(cx, cy, major_px, minor_px, angle_deg, disparity_px, size_mm, fill, partial_mm,
+partial_se_mm), or None
 when the mask is too small or has no valid disparity. Keywords (statistic
 'median' or 'max' is fvp-size's --disparity):
 )" + describeDefaults(kEllipseKeywords)));

@@ -34,6 +34,9 @@ fvp::SizingOptions parseOptions(const fvp::cli::Args& args) {
   options.ellipse.edge_px = args.number("edge-px");
   options.final_size.min_fill = args.number("min-fill");
   options.final_size.min_aspect = args.number("min-aspect");
+  options.final_size.outlier_mads = args.number("outlier-mads");
+  options.final_size.outlier_floor = args.number("outlier-floor");
+  options.final_size.partial_views = static_cast<int>(args.integer("partial-views"));
   return options;
 }
 
@@ -44,7 +47,10 @@ int main(int argc, char** argv) {
     fvp::cli::Args args("fvp-size", "CAPTURE... [options]",
                         "Sizes the fruitlets of capture folders: an ellipse fitted to the convex\n"
                         "hull of each associated mask, size = baseline * minor axis / disparity\n"
-                        "(ellipses.csv), and each fruitlet's size over its views (sizes.csv).\n"
+                        "(ellipses.csv), and each fruitlet's size over its views (sizes.csv):\n"
+                        "the largest of the whole views that agree with each other, else (partial\n"
+                        "= 1) from fits to the outline that is not an occlusion edge, with a\n"
+                        "standard error (se_mm; docs/sizing.md).\n"
                         "Runs the centroid, registration and association steps first when their\n"
                         "tables are missing (or always, with --redo). A folder without masks (a\n"
                         "finished fvp-experiment trial) is sized from its ellipses.csv.");
@@ -58,6 +64,12 @@ int main(int argc, char** argv) {
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
         .option("min-aspect", "0.8",
                 "views whose ellipse is flatter (minor / major) do not set the size (0: off)")
+        .option("outlier-mads", "3",
+                "whole views farther from the median whole view than this many scaled MADs\n"
+                "(and than --outlier-floor of it) do not set the size (0: off)")
+        .option("outlier-floor", "0.05", "whole views this close to the median always agree")
+        .option("partial-views", "3",
+                "a fruitlet never seen whole: median of its best partial fits (0: not sized)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
         .flag("redo", "recompute every earlier step even when its table exists");

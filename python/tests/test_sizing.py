@@ -20,7 +20,7 @@ TOOLS = os.environ.get("FVP_TOOLS", "")
 
 def read_sizes_csv(path):
     with open(path) as f:
-        return [{k: (float(v) if k in "size_mm x y z" else int(v)) for k, v in row.items()}
+        return [{k: (float(v) if k in ("size_mm", "x", "y", "z", "se_mm") else int(v)) for k, v in row.items()}
                 for row in csv.DictReader(f)]
 
 
