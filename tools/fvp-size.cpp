@@ -65,9 +65,8 @@ int main(int argc, char** argv) {
         .option("min-aspect", "0.8",
                 "views whose ellipse is flatter (minor / major) do not set the size (0: off)")
         .option("outlier-mads", "3",
-                "whole views farther from the median whole view than this many scaled MADs\n"
-                "(and than --outlier-floor of it) do not set the size (0: off)")
-        .option("outlier-floor", "0.05", "whole views this close to the median always agree")
+                "whole views this many scaled MADs from the median do not set the size (0: off)")
+        .option("outlier-floor", "0.05", "whole views within this share of the median always agree")
         .option("partial-views", "3",
                 "a fruitlet never seen whole: median of its best partial fits (0: not sized)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
