@@ -48,7 +48,7 @@ class RenderedCapture(unittest.TestCase):
         subprocess.run([os.path.join(TOOLS, "fvp-size"), "--out", out, folder], check=True,
                        stdout=subprocess.DEVNULL)
         with open(os.path.join(out, "sizes.csv")) as f:
-            expected = [{k: (float(v) if k in "size_mm x y z" else int(v)) for k, v in r.items()}
+            expected = [{k: (float(v) if k in ("size_mm", "x", "y", "z", "se_mm") else int(v)) for k, v in r.items()}
                         for r in csv.DictReader(f)]
         sizes = fvp.size_folder(folder)
         self.assertGreater(len(sizes), 0)

@@ -46,7 +46,9 @@ class SizeFolder(unittest.TestCase):
         self.assertEqual(len(sizes), len(disc_capture.FRUITLETS))
         for row in sizes:
             self.assertEqual(set(row), {"fruitlet", "size_mm", "views", "frame", "detection",
-                                        "x", "y", "z"})
+                                        "x", "y", "z", "partial", "se_mm"})
+            self.assertEqual(row["partial"], 0)  # every disc is seen whole
+            self.assertGreaterEqual(row["se_mm"], 0)
             # The sized position names its disc (offsets undone, mean frame within ~3 mm).
             nearest = min(disc_capture.FRUITLETS,
                           key=lambda f: math.dist(f[:3], (row["x"], row["y"], row["z"])))
