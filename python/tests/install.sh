@@ -24,7 +24,8 @@ assert libs and all(lib.startswith(prefix) for lib in libs), libs
 disc_capture.write("discs")
 subprocess.run([os.path.join(prefix, "bin/fvp-size"), "--out", "tool", "discs"], check=True,
                stdout=subprocess.DEVNULL)
-expected = [{k: (float(v) if k in "size_mm x y z" else int(v)) for k, v in r.items()}
+expected = [{k: (float(v) if k in ("size_mm", "x", "y", "z", "se_mm") else int(v))
+             for k, v in r.items()}
             for r in csv.DictReader(open("tool/sizes.csv"))]
 sizes = fvp.size_folder("discs")
 assert sizes == expected and len(sizes) == 3, (sizes, expected)
