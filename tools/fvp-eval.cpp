@@ -48,14 +48,14 @@ std::string describeCentres(const fvp::Evaluation& evaluation) {
 std::string describePartialAndErrors(const fvp::Evaluation& evaluation) {
   const fvp::Metrics whole = fvp::metricsOf(fvp::wholeViewsOnly(evaluation));
   const fvp::Coverage coverage = fvp::coverageOf(evaluation, 2);
-  const auto percent = [](double value) {
+  const auto percent = [](double value, int decimals = 1) {
     if (!std::isfinite(value)) return std::string("n/a");
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f%%", value);
+    std::snprintf(text, sizeof text, "%.*f%%", decimals, value);
     return std::string(text);
   };
   return "without the " + std::to_string(evaluation.sized_partial) + " partial sizes: MP " +
-         percent(whole.mp) + "  MAPE " + percent(whole.mape) +
+         percent(whole.mp) + "  MAPE " + percent(whole.mape, 2) +
          "\n  truth within +-2 SE: " + std::to_string(coverage.within) + " of " +
          std::to_string(coverage.with_se) + " sizes with a standard error (" +
          percent(100 * coverage.share()) + ")";
