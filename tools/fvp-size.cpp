@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
                 "whole views this many scaled MADs from the median do not set the size (0: off)")
         .option("outlier-floor", "0.05", "whole views within this share of the median always agree")
         .option("partial-views", "3",
-                "a fruitlet never seen whole: median of its best partial fits (0: not sized)")
+                "a fruitlet never seen whole: largest of its best partial fits (0: not sized)")
         .option("tau", "0.007", "association: edge distance threshold, metres")
         .option("min-views", "3", "association: smallest cluster kept")
         .flag("redo", "recompute every earlier step even when its table exists");

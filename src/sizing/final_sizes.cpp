@@ -85,7 +85,7 @@ ChosenSize wholeSize(Views views, const FinalSizeOptions& options) {
   return chosen;
 }
 
-// The median partial fit of the best views, those of the smallest relative
+// The largest partial fit of the best views, those of the smallest relative
 // error; view == nullptr when no view has a partial fit.
 ChosenSize partialSize(Views views, const FinalSizeOptions& options) {
   views.erase(std::remove_if(views.begin(), views.end(),
@@ -99,7 +99,7 @@ ChosenSize partialSize(Views views, const FinalSizeOptions& options) {
   views.resize(std::min<std::size_t>(views.size(), options.partial_views));
   sortBy(views, [](const EllipseRow& e) { return e.partial_mm; });
   ChosenSize chosen;
-  chosen.view = views[views.size() / 2];
+  chosen.view = views.back();
   chosen.size_mm = chosen.view->partial_mm;
   chosen.se_mm = chosen.view->partial_se_mm;
   chosen.partial = true;

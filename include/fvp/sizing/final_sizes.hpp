@@ -46,7 +46,8 @@ struct FinalSizeOptions {
   double outlier_floor = 0.05;
   /// A fruitlet never seen whole is sized from the partial fits
   /// (EllipseRow::partial_mm) of its best partial_views views, those of the
-  /// smallest relative standard error: the median of their sizes. 0: not
+  /// smallest relative standard error: the largest of their sizes, since an
+  /// occlusion the fit did not see only shrinks it (docs/sizing.md). 0: not
   /// sized.
   int partial_views = 3;
 };
