@@ -69,6 +69,19 @@ double standardDeviation(const Views& views) {
   return std::sqrt(squares / (views.size() - 1));
 }
 
+// The root mean square of the largest of n standard normal draws:
+// sqrt(integral x^2 n phi(x) Phi(x)^(n-1) dx), by the midpoint rule.
+double largestOfNormalsRms(int n) {
+  const double step = 1e-3;
+  double sum = 0;
+  for (double x = -8 + step / 2; x < 8; x += step) {
+    const double phi = std::exp(-0.5 * x * x) / std::sqrt(2 * M_PI);
+    const double cdf = 0.5 * std::erfc(-x / std::sqrt(2.0));
+    sum += x * x * n * phi * std::pow(cdf, n - 1) * step;
+  }
+  return std::sqrt(sum);
+}
+
 // Among the whole views, robustly; view == nullptr when there is none.
 ChosenSize wholeSize(Views views, const FinalSizeOptions& options) {
   views.erase(std::remove_if(views.begin(), views.end(),
@@ -80,8 +93,13 @@ ChosenSize wholeSize(Views views, const FinalSizeOptions& options) {
   ChosenSize chosen;
   chosen.view = options.aggregate == SizeAggregate::Largest ? kept.back() : kept[kept.size() / 2];
   chosen.size_mm = chosen.view->size_mm;
-  // One view has no spread: its own fit's error stands in.
-  chosen.se_mm = kept.size() >= 2 ? standardDeviation(kept) : chosen.view->partial_se_mm;
+  // The views scatter about the truth with their standard deviation; the
+  // largest of n of them is off by largestOfNormalsRms(n) of it (1.60 for
+  // nine views), not by one. One view has no spread: its fit's error stands in.
+  const int n = static_cast<int>(kept.size());
+  const double spread_factor =
+      options.aggregate == SizeAggregate::Largest ? largestOfNormalsRms(n) : 1.0;
+  chosen.se_mm = n >= 2 ? spread_factor * standardDeviation(kept) : chosen.view->partial_se_mm;
   return chosen;
 }
 

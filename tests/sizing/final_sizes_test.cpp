@@ -102,3 +102,30 @@ TEST(FinalSizes, FlatSliversDoNotSetTheSize) {
 
 }  // namespace
 }  // namespace fvp
+
+namespace fvp {
+namespace {
+
+// The largest of n views scattered about the truth with standard deviation
+// s is off by s sqrt(E[max^2]) of n standard normals: for three,
+// E[max^2] = 1 + sqrt(3) / (2 pi) (the order statistics of the normal); for
+// two, 1. The median view's is the views' standard deviation.
+TEST(FinalSizes, StandardErrorOfTheLargestViewFromTheViewsSpread) {
+  const std::vector<AssociationRow> associations = {{0, 1, 0}, {1, 1, 0}, {2, 1, 0},
+                                                    {0, 2, 1}, {1, 2, 1}, {0, 3, 2}};
+  const std::vector<Eigen::Vector3d> positions(associations.size(), Eigen::Vector3d::Zero());
+  std::vector<EllipseRow> ellipses = {ellipse(0, 1, 9.9), ellipse(1, 1, 10.0), ellipse(2, 1, 10.1),
+                                      ellipse(0, 2, 8.0), ellipse(1, 2, 8.2),  ellipse(0, 3, 7.0)};
+  ellipses[5].partial_se_mm = 0.07;  // one whole view: its fit's error
+  const std::vector<SizeRow> sizes = finalSizes(associations, positions, ellipses);
+  ASSERT_EQ(sizes.size(), 3u);
+  EXPECT_NEAR(sizes[0].se_mm, 0.1 * std::sqrt(1 + std::sqrt(3.0) / (2 * M_PI)), 1e-4);
+  EXPECT_NEAR(sizes[1].se_mm, 0.1 * std::sqrt(2.0), 1e-4);  // sd of 8.0, 8.2
+  EXPECT_DOUBLE_EQ(sizes[2].se_mm, 0.07);
+  const std::vector<SizeRow> median =
+      finalSizes(associations, positions, ellipses, {SizeAggregate::Median});
+  EXPECT_NEAR(median[0].se_mm, 0.1, 1e-9);
+}
+
+}  // namespace
+}  // namespace fvp
