@@ -55,10 +55,10 @@ struct FinalSizeOptions {
 /// One row per fruitlet of `associations` that has at least one sized view
 /// (an ellipse row with the same frame and detection) passing min_fill and
 /// min_aspect, or else a partial fit (partial = true), ascending by fruitlet:
-/// the aggregated size, its standard error (the standard deviation of the
-/// consistent whole views, or with one whole view or for a partial size its
-/// fit's), the number of sized views, the view that set the size, and the
-/// mean registered position of the fruitlet's associated detections
+/// the aggregated size, its standard error (from the standard deviation of
+/// the consistent whole views, scaled for the largest of them with
+/// Largest; with one whole view or for a partial size, its fit's), the number of sized views, the
+/// view that set the size, and the mean registered position of the fruitlet's associated detections
 /// (`positions[i]` is the position of `associations[i]`).
 std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,
