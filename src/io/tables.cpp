@@ -112,6 +112,8 @@ std::vector<EllipseRow> readEllipses(const fs::path& file) {
                                        "angle_deg", "disparity_px", "size_mm"});
   const bool has_fill = t.has("fill");
   const Range pixels = Range::nonNegative(1e6);
+  const bool has_partial = t.has("partial_mm") && t.has("partial_se_mm");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<EllipseRow> rows;
   std::set<std::pair<int, int>> seen;
   for (std::size_t r = 0; r < t.size(); ++r) {
@@ -124,7 +126,9 @@ std::vector<EllipseRow> readEllipses(const fs::path& file) {
                        t.number(r, "angle_deg", Range::closed(-360, 360)),
                        t.number(r, "disparity_px", pixels),
                        t.number(r, "size_mm", kSizeMm),
-                       has_fill ? t.number(r, "fill", Range::nonNegative(10)) : 1.0};
+                       has_fill ? t.number(r, "fill", Range::nonNegative(10)) : 1.0,
+                       has_partial ? t.numberOrNan(r, "partial_mm") : nan,
+                       has_partial ? t.numberOrNan(r, "partial_se_mm") : nan};
     requireUnique(seen, {e.frame, e.detection}, t, r, frameDetection(e.frame, e.detection));
     rows.push_back(e);
   }
@@ -133,17 +137,18 @@ std::vector<EllipseRow> readEllipses(const fs::path& file) {
 
 void writeEllipses(const fs::path& file, const std::vector<EllipseRow>& rows) {
   CsvTable t({"frame", "detection", "cx", "cy", "major_px", "minor_px", "angle_deg", "disparity_px",
-              "size_mm", "fill"});
+              "size_mm", "fill", "partial_mm", "partial_se_mm"});
   for (const auto& e : rows)
     t.addRow({cell(e.frame), cell(e.detection), cell(e.cx), cell(e.cy), cell(e.major_px),
               cell(e.minor_px), cell(e.angle_deg), cell(e.disparity_px), cell(e.size_mm),
-              cell(e.fill)});
+              cell(e.fill), cell(e.partial_mm), cell(e.partial_se_mm)});
   t.write(file);
 }
 
 std::vector<SizeRow> readSizes(const fs::path& file) {
   const auto t =
       CsvTable::read(file, {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
+  const bool has_partial = t.has("partial"), has_se = t.has("se_mm");
   std::vector<SizeRow> rows;
   std::set<int> seen;
   for (std::size_t r = 0; r < t.size(); ++r) {
@@ -152,7 +157,9 @@ std::vector<SizeRow> readSizes(const fs::path& file) {
                     t.integer(r, "views", 1, std::numeric_limits<int>::max()),
                     frameOf(t, r),
                     detectionOf(t, r),
-                    position(t, r)};
+                    position(t, r),
+                    has_partial && t.integer(r, "partial", 0, 1) != 0,
+                    has_se ? t.numberOrNan(r, "se_mm") : std::numeric_limits<double>::quiet_NaN()};
     requireUnique(seen, s.fruitlet, t, r, "fruitlet " + std::to_string(s.fruitlet));
     rows.push_back(s);
   }
@@ -160,10 +167,12 @@ std::vector<SizeRow> readSizes(const fs::path& file) {
 }
 
 void writeSizes(const fs::path& file, const std::vector<SizeRow>& rows) {
-  CsvTable t({"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z"});
+  CsvTable t(
+      {"fruitlet", "size_mm", "views", "frame", "detection", "x", "y", "z", "partial", "se_mm"});
   for (const auto& s : rows)
     t.addRow({cell(s.fruitlet), cell(s.size_mm), cell(s.views), cell(s.frame), cell(s.detection),
-              cell(s.position.x()), cell(s.position.y()), cell(s.position.z())});
+              cell(s.position.x()), cell(s.position.y()), cell(s.position.z()),
+              cell(s.partial ? 1 : 0), cell(s.se_mm)});
   t.write(file);
 }
 
