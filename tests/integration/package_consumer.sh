@@ -14,9 +14,14 @@ cmake -S "$source/tests/integration/consumer" -B "$work/build" \
 cmake --build "$work/build" -j2 > "$work/build.log"
 mkdir "$work/run"
 "$work/build/consumer" "$work/run"
-# The README's sizing example on the hand-made capture.
+# The README's sizing example on the hand-made capture writes what fvp-size
+# writes there.
 cp -r "$source/tests/data/capture_handmade" "$work/capture"
-"$work/build/size_folder" "$work/capture" | grep -q "^fruitlet .* mm from .* views$"
+cp -r "$source/tests/data/capture_handmade" "$work/by-tool"
+"$work/build/size_folder" "$work/capture" > "$work/size_folder.txt"
+"$work/prefix/bin/fvp-size" "$work/by-tool" 2> /dev/null
+cmp "$work/capture/sizes.csv" "$work/by-tool/sizes.csv"
+[ "$(grep -c '^fruitlet ' "$work/size_folder.txt")" -eq "$(($(wc -l < "$work/by-tool/sizes.csv") - 1))" ]
 FVP_DATA_DIR="$work/prefix/share/fvp" "$work/build/plan_step"
 # Planning without the simulator: neither the robot-facing tools nor a
 # program linking fvp::planning load Embree, and the exported target does
