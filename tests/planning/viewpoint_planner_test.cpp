@@ -115,13 +115,18 @@ TEST(ViewpointPlanner, NonAttentionVariantUsesUnknownGain) {
   for (const auto& c : round.candidates) EXPECT_DOUBLE_EQ(c.ig, c.gain.unknown);
 }
 
-TEST(ViewpointPlanner, EvenSphereVisitsInOrderThenIsExhausted) {
+/// EDS with the paper's six views, facing -y.
+fvp::ViewpointPlanner sixViewEds() {
   fvp::PlannerConfig config;
   config.sampler = fvp::SamplerKind::EvenSphere;
   config.gain_kind = fvp::GainKind::None;
   config.sampling.sphere_points = 6;
+  return fvp::ViewpointPlanner(config, region(), Eigen::Vector3d(0, -1, 0), 0);
+}
+
+TEST(ViewpointPlanner, EvenSphereVisitsInOrderThenIsExhausted) {
   const fvp::DualMap map(region());
-  fvp::ViewpointPlanner planner(config, region(), Eigen::Vector3d(0, -1, 0), 0);
+  fvp::ViewpointPlanner planner = sixViewEds();
   EXPECT_TRUE(std::isinf(planner.threshold()));
   const fvp::Pose current = fvp::Pose::Identity();
   fvp::ProposalRound r = planner.propose(map, smallCamera(), current, nullptr);
@@ -143,12 +148,8 @@ TEST(ViewpointPlanner, EvenSphereVisitsInOrderThenIsExhausted) {
 }
 
 TEST(ViewpointPlanner, EvenSphereIsVisitedInTheShortestOrderFromTheFirstPose) {
-  fvp::PlannerConfig config;
-  config.sampler = fvp::SamplerKind::EvenSphere;
-  config.gain_kind = fvp::GainKind::None;
-  config.sampling.sphere_points = 6;
   const fvp::DualMap map(region());
-  fvp::ViewpointPlanner planner(config, region(), Eigen::Vector3d(0, -1, 0), 0);
+  fvp::ViewpointPlanner planner = sixViewEds();
   const fvp::Pose current =
       fvp::lookAt(region().center + Eigen::Vector3d(0.2, -0.3, 0.1), region().center);
   const fvp::ProposalRound r = planner.propose(map, smallCamera(), current, nullptr);
