@@ -1,11 +1,11 @@
 // fvp-experiment: the paper's Table I, every planner variant over many
 // simulated trials, resumable.
+#include <cmath>
+#include <cstdlib>
 #include <fvp/core/error.hpp>
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/experiment/subprocess.hpp>
 #include <fvp/experiment/trial_runner.hpp>
-#include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -78,22 +78,22 @@ ExperimentOptions optionsFrom(const fvp::cli::Args& args) {
 std::vector<std::string> childArguments(const Trial& trial, const std::filesystem::path& folder,
                                         const ExperimentOptions& options) {
   std::vector<std::string> arguments = {currentExecutable().string(),
-          "--run-trial",
-          folder.string(),
-          "--method",
-          trial.method,
-          "--topology",
-          trial.topology,
-          "--foliage",
-          trial.foliage,
-          "--scene-seed",
-          std::to_string(trial.scene_seed),
-          "--index",
-          std::to_string(trial.index),
-          "--budget",
-          exact(options.budget_s),
-          "--compute-time",
-          options.compute_time};
+                                        "--run-trial",
+                                        folder.string(),
+                                        "--method",
+                                        trial.method,
+                                        "--topology",
+                                        trial.topology,
+                                        "--foliage",
+                                        trial.foliage,
+                                        "--scene-seed",
+                                        std::to_string(trial.scene_seed),
+                                        "--index",
+                                        std::to_string(trial.index),
+                                        "--budget",
+                                        exact(options.budget_s),
+                                        "--compute-time",
+                                        options.compute_time};
   if (!options.budgets.empty()) {
     std::string list;
     for (const double budget : options.budgets) list += (list.empty() ? "" : ",") + exact(budget);

@@ -59,8 +59,9 @@ int main(int argc, char** argv) {
 
     const fvp::sim::Scene scene = fvp::sim::readScene(args.get("scene"));
     const std::vector<fvp::Pose> poses =
-        args.has("poses") ? fvp::readPoseList(args.get("poses"))
-                          : std::vector<fvp::Pose>{fvp::sim::frontalView(scene, args.number("frontal"))};
+        args.has("poses")
+            ? fvp::readPoseList(args.get("poses"))
+            : std::vector<fvp::Pose>{fvp::sim::frontalView(scene, args.number("frontal"))};
     fvp::sim::CaptureOptions options;
     options.truth = args.has("truth");
     options.preview = args.has("preview");

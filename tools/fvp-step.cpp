@@ -18,15 +18,13 @@ namespace fs = std::filesystem;
 
 // The options that shape the session: given on the first call, kept in
 // CAPTURE/fvp-step.yaml, and the same on every later call.
-const char* const kSettings[] = {"planner", "budget",      "seed",       "compute-time",
-                                 "capture-latency", "workspace", "joint-limits", "base",
-                                 "urdf",    "stride",      "disparity-margin", "threads"};
+const char* const kSettings[] = {
+    "planner",      "budget", "seed", "compute-time", "capture-latency",  "workspace",
+    "joint-limits", "base",   "urdf", "stride",       "disparity-margin", "threads"};
 
 using Settings = std::map<std::string, std::string>;
 
-fs::path settingsFile(const fs::path& capture) {
-  return capture / "fvp-step.yaml";
-}
+fs::path settingsFile(const fs::path& capture) { return capture / "fvp-step.yaml"; }
 
 /// The first call's settings from the flags; later calls' from the folder,
 /// where a flag given again must agree.
@@ -74,8 +72,9 @@ fvp::SessionConfig sessionConfig(const Settings& s, const fs::path& capture) {
     throw fvp::cli::UsageError("--budget must be > 0, --capture-latency >= 0, --stride >= 1");
   if (s.count("urdf")) config.urdf = s.at("urdf");
   if (s.count("joint-limits")) config.joint_limits = s.at("joint-limits");
-  config.workspace = std::make_shared<fvp::WorkspaceTree>(fvp::WorkspaceTree::load(
-      s.count("workspace") ? fs::path(s.at("workspace")) : fvp::findDataFile("robots/workspace.bt")));
+  config.workspace = std::make_shared<fvp::WorkspaceTree>(
+      fvp::WorkspaceTree::load(s.count("workspace") ? fs::path(s.at("workspace"))
+                                                    : fvp::findDataFile("robots/workspace.bt")));
   return config;
 }
 

@@ -102,7 +102,8 @@ void writeCurvesCsv(const std::filesystem::path& file, const std::vector<CurvePo
 }
 
 std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& metric) {
-  if (metric != "mp" && metric != "mape") throw Error("curves: no plot for metric '" + metric + "'");
+  if (metric != "mp" && metric != "mape")
+    throw Error("curves: no plot for metric '" + metric + "'");
   const bool mp = metric == "mp";
   const auto value = [mp](const CurvePoint& p) {
     return mp ? p.column.metrics.mp : p.column.metrics.mape;
@@ -125,8 +126,8 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
       << "version=\"1.1\" width=\"" << kWidth << "\" height=\"" << kHeight << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n<text x=\""
-      << kWidth / 2 << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">"
+      << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#333\">\n<text x=\"" << kWidth / 2
+      << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">"
       << (mp ? "Matched percentage" : "Mean absolute percentage error")
       << " against the time budget</text>\n<text x=\"" << kWidth / 2
       << "\" y=\"40\" text-anchor=\"middle\" fill=\"#666\">pooled over trials; band: ±1 std "
@@ -167,8 +168,8 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
     }
     for (auto c = curve.rbegin(); c != curve.rend(); ++c)
       band << x((*c)[0]) << "," << clampY((*c)[1] - (*c)[2]) << " ";
-    svg << "<polygon class=\"band\" points=\"" << band.str() << "\" fill=\""
-        << colour << "\" fill-opacity=\"0.12\" stroke=\"none\"/>\n<polyline class=\"curve\" "
+    svg << "<polygon class=\"band\" points=\"" << band.str() << "\" fill=\"" << colour
+        << "\" fill-opacity=\"0.12\" stroke=\"none\"/>\n<polyline class=\"curve\" "
         << "points=\"" << line.str() << "\" fill=\"none\" stroke=\"" << colour
         << "\" stroke-width=\"2\"/>\n<text x=\"" << kWidth - kRight + 12 << "\" y=\""
         << kTop + 18 * m + 4 << "\" fill=\"" << colour << "\">" << escapeXml(methods[m])

@@ -40,13 +40,14 @@ fs::path writeBudgetPrefix(const fs::path& trial, double budget_s) {
   const fs::path prefix = prefixFolder(trial, budget_s);
   fs::remove_all(prefix);
   fs::create_directories(prefix);
-  for (const char* file : {"camera_info/left.yaml", "camera_info/right.yaml", "attention.yaml",
-                           "ground_truth.yaml"})
+  for (const char* file :
+       {"camera_info/left.yaml", "camera_info/right.yaml", "attention.yaml", "ground_truth.yaml"})
     if (fs::exists(trial / file)) linkOrCopy(trial / file, prefix / file);
   for (const FrameId id : frames)
     for (const Stream stream : kAllStreams)
       if (capture.has(stream, id))
-        linkOrCopy(capture.path(stream, id), prefix / fs::relative(capture.path(stream, id), trial));
+        linkOrCopy(capture.path(stream, id),
+                   prefix / fs::relative(capture.path(stream, id), trial));
   YAML::Node node;
   node["budget_s"] = budget_s;
   node["views"] = static_cast<int>(frames.size());

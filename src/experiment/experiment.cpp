@@ -97,8 +97,9 @@ ExperimentReport tabulate(const ExperimentOptions& options, const fs::path& resu
     std::vector<Evaluation> evaluations;
     for (const TrialResult& r : report.trials)
       if (r.trial.method == method) evaluations.push_back(r.evaluation);
-    writeTextAtomic(results / "plots" / (method + ".svg"),
-                    sizePlotSvg(poolEvaluations(evaluations).matches, method + " vs. simulated sizes"));
+    writeTextAtomic(
+        results / "plots" / (method + ".svg"),
+        sizePlotSvg(poolEvaluations(evaluations).matches, method + " vs. simulated sizes"));
   }
   writeTable(results / "table", report.columns);
   writeTrialsCsv(results / "trials.csv", scored);

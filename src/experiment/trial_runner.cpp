@@ -1,9 +1,9 @@
 #include <fvp/experiment/budget_prefix.hpp>
 #include <fvp/experiment/trial_runner.hpp>
 #include <fvp/planning/planner_config.hpp>
-#include <fvp/sim/sim_session.hpp>
 #include <fvp/robot/workspace_tree.hpp>
 #include <fvp/sim/scene.hpp>
+#include <fvp/sim/sim_session.hpp>
 #include <fvp/sizing/pipeline.hpp>
 
 namespace fvp::experiment {

@@ -127,7 +127,8 @@ std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& c
   else
     grey = image.isContinuous() ? image : image.clone();
 
-  std::vector<TagDetection> detections = detectAt(grey, options.decimate, camera, camera_pose, options);
+  std::vector<TagDetection> detections =
+      detectAt(grey, options.decimate, camera, camera_pose, options);
   if (detections.empty() && options.retry_full_resolution && options.decimate > 1)
     detections = detectAt(grey, 1.0, camera, camera_pose, options);
   std::sort(detections.begin(), detections.end(),

@@ -48,7 +48,8 @@ std::vector<Fingerprint> readFingerprints(const fs::path& file) {
   std::vector<Fingerprint> prints;
   for (const YAML::Node& frame : requireKey(loadYamlFile(file), "frames", file)) {
     Fingerprint print;
-    for (const auto& entry : frame) print[entry.first.as<std::string>()] = std::stoull(entry.second.as<std::string>());
+    for (const auto& entry : frame)
+      print[entry.first.as<std::string>()] = std::stoull(entry.second.as<std::string>());
     prints.push_back(print);
   }
   return prints;

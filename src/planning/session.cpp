@@ -98,9 +98,9 @@ SessionState::SessionState(const SessionConfig& cfg, RobotModel robot)
       budget(cfg.budget_s, cfg.compute_time, cfg.fixed_costs),
       capture(openOutput(cfg)),
       perception(cfg.camera, sessionSgbm(cfg)) {
-  workspace = cfg.workspace ? *cfg.workspace
-                            : buildSessionWorkspace(model, cfg.workspace_samples,
-                                                    cfg.workspace_resolution);
+  workspace = cfg.workspace
+                  ? *cfg.workspace
+                  : buildSessionWorkspace(model, cfg.workspace_samples, cfg.workspace_resolution);
   workspace.setBasePose(model.basePose());
   CollisionChecker checker(model);
   checker.setGroundPlane(0.0);
@@ -114,8 +114,9 @@ void SessionState::startMap(const AttentionRegion& attention) {
   if (config.disparity_margin >= 0) {
     // Disparities of points beyond the integration range are of no use.
     const double fb = config.camera.fx() * config.camera.baseline();
-    perception.focusOn(attention, config.disparity_margin,
-                       16 * static_cast<int>(std::floor(fb / config.planner.map.rangeLimit() / 16.0)));
+    perception.focusOn(
+        attention, config.disparity_margin,
+        16 * static_cast<int>(std::floor(fb / config.planner.map.rangeLimit() / 16.0)));
   }
   map.emplace(attention, config.planner.map);
 }
@@ -156,7 +157,8 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
     if (config.write_right_images && !frame.right.empty())
       capture.writeRightImage(frame_count, frame.right);
   }
-  if (!config.frames_in_folder || !had_disparity) capture.writeDisparity(frame_count, frame.disparity);
+  if (!config.frames_in_folder || !had_disparity)
+    capture.writeDisparity(frame_count, frame.disparity);
   if (!config.frames_in_folder || !had_mask) capture.writeMask(frame_count, frame.mask);
   record.write_wall_s = writing.seconds();
   ++frame_count;
@@ -266,8 +268,8 @@ void Session::begin(CameraFrame frame, const JointVector& joints) {
   if (s.map) throw Error("session: begin() called twice");
   // Found before anything is written, so a frame without a target changes nothing.
   s.perception.complete(frame);
-  const AttentionRegion attention = extractAttentionRegion(frame.left, frame.disparity, frame.mask,
-                                                           frame.pose, s.config.camera);
+  const AttentionRegion attention =
+      extractAttentionRegion(frame.left, frame.disparity, frame.mask, frame.pose, s.config.camera);
   s.capture.writeAttention(attention);
   writeTextAtomic(s.capture.file("planner.yaml"), plannerConfigToYaml(s.config.planner));
   s.startMap(attention);

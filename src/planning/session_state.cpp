@@ -7,14 +7,14 @@
 //
 // Numbers are written so that they read back bit for bit, so a resumed
 // session makes the same choices as one that never stopped.
+#include "session_state.hpp"
+
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/map/map_files.hpp>
 #include <fvp/planning/planner_config.hpp>
 #include <fvp/robot/joint_limits.hpp>
-
-#include "session_state.hpp"
 
 namespace fvp {
 namespace {
@@ -48,7 +48,8 @@ YAML::Node moveToYaml(const Move& move, const StepRecord& record) {
   node["ig"] = exact(c.ig);
   node["cost"] = exact(c.cost);
   node["utility"] = exact(c.utility);
-  for (const JointVector& q : move.trajectory.waypoints()) node["waypoints"].push_back(jointsToYaml(q));
+  for (const JointVector& q : move.trajectory.waypoints())
+    node["waypoints"].push_back(jointsToYaml(q));
   node["goal"] = jointsToYaml(move.goal);
   YAML::Node r = node["record"];
   r["step"] = record.step;
@@ -64,8 +65,8 @@ YAML::Node moveToYaml(const Move& move, const StepRecord& record) {
   return node;
 }
 
-void moveFromYaml(const YAML::Node& node, const fs::path& file, const RobotModel& model,
-                  Move& move, StepRecord& record) {
+void moveFromYaml(const YAML::Node& node, const fs::path& file, const RobotModel& model, Move& move,
+                  StepRecord& record) {
   Candidate& c = move.candidate;
   c.pose = poseFromYaml(requireKey(node, "pose", file), file);
   c.target = requireVector3(node, "target", file);
@@ -95,7 +96,8 @@ void moveFromYaml(const YAML::Node& node, const fs::path& file, const RobotModel
 
 YAML::Node jointLimitsToYaml(const SessionState& s) {
   YAML::Node node;
-  const fs::path urdf = s.config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : s.config.urdf;
+  const fs::path urdf =
+      s.config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : s.config.urdf;
   node["file"] =
       (s.config.joint_limits.empty() ? jointLimitsBeside(urdf) : s.config.joint_limits).string();
   for (const RobotJoint& joint : s.model.joints()) {
@@ -153,7 +155,8 @@ void Session::save(const fs::path& folder) const {
   node["stop_reason"] = toString(s.result.stop_reason);
   node["wall_s"] = exact(s.wall.seconds() + s.earlier_wall_s);
   const ViewpointPlanner::State planner = s.planner->state();
-  for (const std::uint64_t word : planner.rng) node["planner"]["rng"].push_back(std::to_string(word));
+  for (const std::uint64_t word : planner.rng)
+    node["planner"]["rng"].push_back(std::to_string(word));
   node["planner"]["next_even"] = planner.next_even;
   if (planner.tour_start) node["planner"]["tour_start"] = vector3ToYaml(*planner.tour_start);
   if (s.pending) node["pending"] = moveToYaml(*s.pending, s.pending_record);
@@ -185,8 +188,8 @@ std::unique_ptr<Session> Session::resume(const SessionConfig& config, RobotModel
 
   std::array<double, kPhaseCount> phases{};
   for (int i = 0; i < kPhaseCount; ++i)
-    phases[static_cast<std::size_t>(i)] = required<double>(
-        requireKey(node, "budget_phases", file), phaseName(static_cast<Phase>(i)), file);
+    phases[static_cast<std::size_t>(i)] = required<double>(requireKey(node, "budget_phases", file),
+                                                           phaseName(static_cast<Phase>(i)), file);
   s->budget.restore(required<double>(node, "budget_used_s", file), phases);
   s->joints = jointsFromYaml(requireKey(node, "joints", file), file);
   s->motion_stream = required<std::uint64_t>(node, "motion_stream", file);

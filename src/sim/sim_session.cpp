@@ -16,9 +16,9 @@ std::vector<Pose> initialViews(const Scene& scene, double distance) {
   for (double d : {distance, distance + 0.07, distance + 0.14})
     views.push_back(frontalView(scene, d));
   const double kSwing = 0.4;  // radians
-  const std::pair<double, double> kSwings[] = {{kSwing, 0},       {-kSwing, 0},     {0, kSwing},
-                                               {0, -kSwing},      {kSwing, kSwing}, {-kSwing, kSwing},
-                                               {kSwing, -kSwing}, {-kSwing, -kSwing}};
+  const std::pair<double, double> kSwings[] = {
+      {kSwing, 0},      {-kSwing, 0},      {0, kSwing},       {0, -kSwing},
+      {kSwing, kSwing}, {-kSwing, kSwing}, {kSwing, -kSwing}, {-kSwing, -kSwing}};
   for (double d : {distance, distance + 0.1})
     for (const auto& [yaw, pitch] : kSwings) {
       const Eigen::Vector3d dir(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch),
@@ -28,7 +28,8 @@ std::vector<Pose> initialViews(const Scene& scene, double distance) {
   return views;
 }
 
-Pose sessionRobotBase(const Scene& scene, const RobotModel& model, const RobotPlacement& placement) {
+Pose sessionRobotBase(const Scene& scene, const RobotModel& model,
+                      const RobotPlacement& placement) {
   const Cluster& cluster = scene.clusters.at(static_cast<std::size_t>(scene.target_cluster));
   return robotBasePose(model, cluster.center(scene.fruitlets), -Eigen::Vector3d::UnitY(),
                        placement);

@@ -78,9 +78,9 @@ TEST(ShortTour, TwoOptIsNoLongerThanNearestNeighbour) {
     const Eigen::Vector3d start = Eigen::Vector3d::Zero();
     const auto order = fvp::shortTour(start, points);
     ASSERT_TRUE(isPermutation(order, points.size()));
-    EXPECT_LE(fvp::tourLength(start, points, order),
-              fvp::tourLength(start, points, fvp::detail::nearestNeighbourTour(start, points)) +
-                  1e-12);
+    EXPECT_LE(
+        fvp::tourLength(start, points, order),
+        fvp::tourLength(start, points, fvp::detail::nearestNeighbourTour(start, points)) + 1e-12);
   }
 }
 

@@ -168,7 +168,8 @@ TEST(ViewpointPlanner, EvenSphereIsVisitedInTheShortestOrderFromTheFirstPose) {
   std::vector<int> order = {0, 1, 2, 3, 4, 5};
   const double visited = length(order);  // candidates come in visiting order
   double shortest = visited;
-  while (std::next_permutation(order.begin(), order.end())) shortest = std::min(shortest, length(order));
+  while (std::next_permutation(order.begin(), order.end()))
+    shortest = std::min(shortest, length(order));
   EXPECT_NEAR(visited, shortest, 1e-12);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(r.candidates[static_cast<std::size_t>(i)].index, i);
 }

@@ -28,9 +28,10 @@ std::string jointEntry(const std::string& name, const std::string& velocity,
 /// A complete file with the given slider and arm limits and scalings.
 std::string limitsYaml(const std::string& arm_velocity = "1.1", double velocity_scaling = 1.0,
                        double acceleration_scaling = 1.0) {
-  std::string yaml = "default_velocity_scaling_factor: " + std::to_string(velocity_scaling) +
-                     "\ndefault_acceleration_scaling_factor: " +
-                     std::to_string(acceleration_scaling) + "\njoint_limits:\n";
+  std::string yaml =
+      "default_velocity_scaling_factor: " + std::to_string(velocity_scaling) +
+      "\ndefault_acceleration_scaling_factor: " + std::to_string(acceleration_scaling) +
+      "\njoint_limits:\n";
   yaml += jointEntry("slider_joint", "0.15", "0.5");
   for (const char* joint : kArmJoints) yaml += jointEntry(joint, arm_velocity, "0.25");
   return yaml;
@@ -80,16 +81,14 @@ TEST(JointLimits, TrajectoriesAreTimedAtTheLimits) {
   // would cover 2.42 rad, so the profile is a triangle of 2 sqrt(1 / 0.25) s.
   fvp::JointVector goal = fvp::JointVector::Zero();
   goal[1] = 1.0;
-  const auto short_move = fvp::Trajectory::fromPath({fvp::JointVector::Zero(), goal},
-                                                    model.velocityLimits(),
-                                                    model.accelerationLimits());
+  const auto short_move = fvp::Trajectory::fromPath(
+      {fvp::JointVector::Zero(), goal}, model.velocityLimits(), model.accelerationLimits());
   EXPECT_NEAR(short_move.duration(), 4.0, 1e-9);
   // Six rad: two ramps of 4.4 s cover 4.84 rad, the other 1.16 rad are
   // cruised at 1.1 rad/s, so T = 6 / 1.1 + 1.1 / 0.25.
   goal[1] = 6.0;
-  const auto long_move = fvp::Trajectory::fromPath({fvp::JointVector::Zero(), goal},
-                                                   model.velocityLimits(),
-                                                   model.accelerationLimits());
+  const auto long_move = fvp::Trajectory::fromPath(
+      {fvp::JointVector::Zero(), goal}, model.velocityLimits(), model.accelerationLimits());
   EXPECT_NEAR(long_move.duration(), 6.0 / 1.1 + 1.1 / 0.25, 1e-9);
 }
 

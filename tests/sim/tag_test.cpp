@@ -153,7 +153,8 @@ TEST(SimTag, FvpFindsEveryTagThatFullResolutionFinds) {
         EXPECT_EQ(ours.front().id, scene.tag.id);
       }
     }
-  std::printf("tags found: %d at full resolution, %d by fvp, of 16 views\n", found_full, found_ours);
+  std::printf("tags found: %d at full resolution, %d by fvp, of 16 views\n", found_full,
+              found_ours);
   EXPECT_GE(found_full, 12);  // the sweep is not vacuous
 }
 

@@ -64,7 +64,8 @@ inline std::vector<std::size_t> nearestNeighbourTour(const Eigen::Vector3d& star
 }
 
 /// Reverses segments of the path while that shortens it.
-inline void improveByTwoOpt(const Eigen::Vector3d& start, const std::vector<Eigen::Vector3d>& points,
+inline void improveByTwoOpt(const Eigen::Vector3d& start,
+                            const std::vector<Eigen::Vector3d>& points,
                             std::vector<std::size_t>& order) {
   double length = tourLength(start, points, order);
   for (bool improved = true; improved;) {
