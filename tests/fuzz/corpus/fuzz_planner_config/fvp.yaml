@@ -1,4 +1,4 @@
-# Planner variant fvp (paper Table I; DESIGN.md section 3, "Planner variants").
+# Planner variant fvp (paper Table I; docs/design.md#planner-variants).
 name: fvp
 description: "Fruitlet Viewpoint Planner: dual map (1 cm coarse + 3 mm fine ROI octree), ROI-targeted Fibonacci sampling, attention IG"
 sampler: roi_fibonacci
@@ -9,7 +9,7 @@ map:
   fine_resolution: 0.003
   max_range: 0.6
 sampling:
-  sensor_distance: 0.40      # >= 0.33 m: SGBM with 320 disparities (DESIGN.md "Camera facts")
+  sensor_distance: 0.40      # >= 0.33 m: SGBM with 320 disparities (docs/design.md#camera)
   cap_half_angle_deg: 60     # partial sphere around the robot side
   points_per_target: 8
   max_targets: 16
