@@ -34,7 +34,7 @@ class Args {
   /// usage. "-o X" is read as "--out X" (or "--output X" when there is no --out).
   void parse(int argc, char** argv);
 
-  bool has(const std::string& name) const;  // flag given, or option given/defaulted
+  bool has(const std::string& name) const;    // flag given, or option given/defaulted
   bool given(const std::string& name) const;  // on the command line, not defaulted
   std::string get(const std::string& name) const;
   /// A finite number; UsageError (exit 2) for "nan", "inf", "1e999", "1x".

@@ -2,10 +2,12 @@
 // simulated trials, resumable.
 #include <cmath>
 #include <cstdlib>
+#include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/experiment/experiment.hpp>
 #include <fvp/experiment/subprocess.hpp>
 #include <fvp/experiment/trial_runner.hpp>
+#include <fvp/io/csv.hpp>
 #include <iostream>
 #include <sstream>
 
@@ -26,20 +28,12 @@ std::vector<std::string> splitList(const std::string& text) {
 std::vector<double> budgetList(const std::string& text) {
   std::vector<double> budgets;
   for (const std::string& item : splitList(text)) {
-    char* end = nullptr;
-    const double budget = std::strtod(item.c_str(), &end);
-    if (*end != '\0' || !(budget > 0) || !std::isfinite(budget))
+    const std::optional<double> budget = fvp::parseFinite(item);
+    if (!budget || !(*budget > 0))
       throw fvp::cli::UsageError("--budgets takes positive seconds separated by commas: " + text);
-    budgets.push_back(budget);
+    budgets.push_back(*budget);
   }
   return budgets;
-}
-
-std::string exact(double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return text.str();
 }
 
 // What a trial runs with besides its scene: shared by the harness and the
@@ -91,18 +85,20 @@ std::vector<std::string> childArguments(const Trial& trial, const std::filesyste
                                         "--index",
                                         std::to_string(trial.index),
                                         "--budget",
-                                        exact(options.budget_s),
+                                        fvp::formatNumber(options.budget_s),
                                         "--compute-time",
                                         options.compute_time};
   if (!options.budgets.empty()) {
     std::string list;
-    for (const double budget : options.budgets) list += (list.empty() ? "" : ",") + exact(budget);
+    for (const double budget : options.budgets)
+      list += (list.empty() ? "" : ",") + fvp::formatNumber(budget);
     arguments.insert(arguments.end(), {"--budgets", list});
   }
   if (!options.joint_limits.empty())
     arguments.insert(arguments.end(), {"--joint-limits", options.joint_limits.string()});
   if (options.capture_latency_s)
-    arguments.insert(arguments.end(), {"--capture-latency", exact(*options.capture_latency_s)});
+    arguments.insert(arguments.end(),
+                     {"--capture-latency", fvp::formatNumber(*options.capture_latency_s)});
   return arguments;
 }
 

@@ -65,10 +65,11 @@ std::string text(const fvp::CaptureFolder& folder, const Summary& s) {
 
 int main(int argc, char** argv) {
   return fvp::cli::run("fvp-info", [&] {
-    fvp::cli::Args args("fvp-info", "CAPTURE... [--json]",
-                        "Validates capture folders (docs/design.md#capture-folder) and prints a summary:\n"
-                        "frames, image size, intrinsics, baseline, streams with their frame\n"
-                        "counts, and whether attention.yaml / ground_truth.yaml exist.");
+    fvp::cli::Args args(
+        "fvp-info", "CAPTURE... [--json]",
+        "Validates capture folders (docs/design.md#capture-folder) and prints a summary:\n"
+        "frames, image size, intrinsics, baseline, streams with their frame\n"
+        "counts, and whether attention.yaml / ground_truth.yaml exist.");
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .flag("json", "print one JSON object per folder instead of text");
     args.parse(argc, argv);

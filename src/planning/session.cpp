@@ -334,12 +334,17 @@ RunResult runLoop(Session& session, Camera& camera, Robot& robot) {
   return session.finish();
 }
 
+std::filesystem::path sessionUrdf(const SessionConfig& config) {
+  return config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : config.urdf;
+}
+
+std::filesystem::path sessionJointLimits(const SessionConfig& config) {
+  return config.joint_limits.empty() ? jointLimitsBeside(sessionUrdf(config)) : config.joint_limits;
+}
+
 RobotModel loadSessionRobot(const SessionConfig& config) {
-  const std::filesystem::path urdf =
-      config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : config.urdf;
-  RobotModel model = RobotModel::load(urdf);
-  JointLimits::load(config.joint_limits.empty() ? jointLimitsBeside(urdf) : config.joint_limits)
-      .applyTo(model);
+  RobotModel model = RobotModel::load(sessionUrdf(config));
+  JointLimits::load(sessionJointLimits(config)).applyTo(model);
   return model;
 }
 

@@ -96,10 +96,7 @@ void moveFromYaml(const YAML::Node& node, const fs::path& file, const RobotModel
 
 YAML::Node jointLimitsToYaml(const SessionState& s) {
   YAML::Node node;
-  const fs::path urdf =
-      s.config.urdf.empty() ? findDataFile("robots/ur5_slider.urdf") : s.config.urdf;
-  node["file"] =
-      (s.config.joint_limits.empty() ? jointLimitsBeside(urdf) : s.config.joint_limits).string();
+  node["file"] = sessionJointLimits(s.config).string();
   for (const RobotJoint& joint : s.model.joints()) {
     node["timed_at"][joint.name]["max_velocity"] = joint.max_velocity;
     node["timed_at"][joint.name]["max_acceleration"] = joint.max_acceleration;

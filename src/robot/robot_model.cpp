@@ -283,8 +283,7 @@ void RobotModel::setAccelerationLimits(const JointVector& limits) {
 void RobotModel::setVelocityLimits(const JointVector& limits) {
   if (!(limits.minCoeff() > 0.0) || !limits.allFinite())
     throw Error("velocity limits must be positive");
-  for (int i = 0; i < kRobotDof; ++i)
-    joints_[static_cast<std::size_t>(i)].max_velocity = limits[i];
+  for (int i = 0; i < kRobotDof; ++i) joints_[static_cast<std::size_t>(i)].max_velocity = limits[i];
 }
 
 bool RobotModel::withinLimits(const JointVector& q, double tolerance) const {

@@ -142,8 +142,9 @@ std::string sceneToYaml(const Scene& scene) {
   out << "fruitlets:\n";
   for (const Fruitlet& f : scene.fruitlets) {
     out << "  - {id: " << f.id << ", cluster: " << f.cluster
-        << ", color: " << fruitletPalette()[f.color].name << ", diameter_mm: " << num(f.diameterMm())
-        << ", center: " << vec(f.center) << ", quaternion: " << quat(f.orientation)
+        << ", color: " << fruitletPalette()[f.color].name
+        << ", diameter_mm: " << num(f.diameterMm()) << ", center: " << vec(f.center)
+        << ", quaternion: " << quat(f.orientation)
         << ", radii: " << list({f.radii.x(), f.radii.y(), f.radii.z()}) << "}\n";
   }
   out << "# segments: [ax, ay, az, radius_a, bx, by, bz, radius_b, group, pedicel]\n"

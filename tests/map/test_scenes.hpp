@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
-#include <fvp/core/rng.hpp>
 #include <fvp/core/labeled_cloud.hpp>
+#include <fvp/core/rng.hpp>
 
 namespace fvp::test {
 

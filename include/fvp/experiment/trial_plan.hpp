@@ -19,8 +19,8 @@ const std::vector<std::string>& tableMethods();
 struct ExperimentOptions {
   std::vector<std::string> methods = tableMethods();
   std::vector<std::string> topologies = {"spindle", "central-leader", "bi-axis"};
-  int trials = 16;                        // per topology
-  double budget_s = 120;                  // planning + execution budget of Table I
+  int trials = 16;        // per topology
+  double budget_s = 120;  // planning + execution budget of Table I
   /// More budgets to score every trial at (curves.csv, a Table I each). A
   /// trial runs once, at the largest budget, and is sized on the prefix of
   /// its frames within each smaller one (fvp/experiment/budget_prefix.hpp).

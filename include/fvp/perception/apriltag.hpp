@@ -26,7 +26,7 @@ struct TagOptions {
   /// a rendered spindle view with high foliage that decimate 1 finds at
   /// margin 49), while decimate 2 is about 3x faster when it finds the tag.
   bool retry_full_resolution = true;
-  double sigma = 0.0;               // libapriltag quad_sigma (blur)
+  double sigma = 0.0;  // libapriltag quad_sigma (blur)
   int threads = 1;
   double min_decision_margin = 20.0;  // weaker detections are dropped
 };

@@ -34,7 +34,7 @@ struct CloudOptions {
 /// labels of the same size, or empty (then no point is ROI); `camera_pose` is
 /// left optical frame to world. Throws fvp::Error when sizes disagree.
 LabeledCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
-                          const StereoCamera& camera, const CloudOptions& options = {});
+                            const StereoCamera& camera, const CloudOptions& options = {});
 
 /// The same for frame `id` of a capture folder: its disparity, pose and (when
 /// present) mask.

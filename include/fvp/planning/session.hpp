@@ -177,8 +177,12 @@ class Session {
 /// session is over; then finish().
 RunResult runLoop(Session& session, Camera& camera, Robot& robot);
 
-/// The robot of a session: the URDF and joint limits of `config` (defaults
-/// when empty). Its base pose is the caller's to set.
+/// The robot files of a session: `config`'s, or the defaults when empty
+/// (data/robots/ur5_slider.urdf and the joint_limits.yaml beside the URDF).
+std::filesystem::path sessionUrdf(const SessionConfig& config);
+std::filesystem::path sessionJointLimits(const SessionConfig& config);
+/// The robot of a session, timed by its joint limits. Its base pose is the
+/// caller's to set.
 RobotModel loadSessionRobot(const SessionConfig& config);
 
 /// The workspace tree a session builds when none is given (deterministic).

@@ -83,8 +83,8 @@ class ViewpointPlanner {
   AttentionRegion attention_;
   Eigen::Vector3d robot_side_;
   Rng rng_;
-  std::vector<Candidate> even_sphere_;  // EDS sequence
-  std::size_t next_even_ = 0;           // EDS: next index to visit
+  std::vector<Candidate> even_sphere_;         // EDS sequence
+  std::size_t next_even_ = 0;                  // EDS: next index to visit
   std::optional<Eigen::Vector3d> tour_start_;  // EDS: set once the sequence is in tour order
 };
 

@@ -14,10 +14,10 @@
 // offset component is bounded to [-bound, bound] relative to it. Solved with
 // Ceres's bounded trust-region minimiser, then refined from that solution at
 // a narrower scale, which drops the pull of spurious centroids near a
-// fruitlet (the paper has a single stage; docs/design.md#two-stage-registration-from-the-mean-frame). The narrow scale follows
-// the data (refinementScale): 2 mm for centroids that agree to a fraction of
-// a millimetre, wider for noisier ones. The offsets are then reported from
-// the mean frame (meanFrameOffsets), not the fixed one.
+// fruitlet (the paper has a single stage;
+// docs/design.md#two-stage-registration-from-the-mean-frame). The narrow scale follows the data
+// (refinementScale): 2 mm for centroids that agree to a fraction of a millimetre, wider for noisier
+// ones. The offsets are then reported from the mean frame (meanFrameOffsets), not the fixed one.
 
 #include <Eigen/Core>
 #include <optional>
