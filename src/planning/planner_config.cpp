@@ -76,6 +76,15 @@ void readGain(const YAML::Node& node, GainConfig& g, const std::filesystem::path
   requirePositive(g.max_range, "gain max_range", what);
 }
 
+void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesystem::path& what) {
+  if (!node) return;
+  read(node, "lambda", w.lambda, Range::closed(0, 1e6), what);
+  read(node, "whole_threshold", w.whole_threshold, Range::closed(0, 1), what);
+  read(node, "unknown_occupancy", w.visibility.unknown_occupancy, Range::closed(0, 1), what);
+  read(node, "surface_samples", w.visibility.surface_samples, Range::closed(1, 4096), what);
+  read(node, "exclusion_margin", w.visibility.exclusion_margin, Range::closed(0, 0.1), what);
+}
+
 PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what) {
   if (!root.IsMap()) throw Error(what, "a planner config must be a YAML map");
   PlannerConfig c;
@@ -96,6 +105,10 @@ PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what
     read(u, "threshold", c.threshold, Range::finite(), what);
   }
   if (const YAML::Node m = root["motion"]) read(m, "max_attempts", c.max_attempts, kCount, what);
+  if (root["whole_view"] && c.gain_kind != GainKind::WholeView)
+    throw Error(what, "'whole_view' needs information_gain: whole_view");
+  readWholeView(root["whole_view"], c.whole_view, what);
+  c.whole_view.visibility.max_range = c.gain.max_range;
   if (c.max_attempts < 1) throw Error(what, "'max_attempts' must be >= 1");
   const bool roi = c.sampler == SamplerKind::RoiFibonacci || c.sampler == SamplerKind::RoiRandom;
   if (roi && !c.usesGain()) throw Error(what, "an ROI sampler needs an information_gain");
@@ -148,6 +161,8 @@ const char* gainName(GainKind kind) {
       return "attention";
     case GainKind::Unknown:
       return "unknown";
+    case GainKind::WholeView:
+      return "whole_view";
     case GainKind::None:
       return "none";
   }
@@ -155,9 +170,9 @@ const char* gainName(GainKind kind) {
 }
 
 GainKind parseGain(const std::string& name) {
-  for (GainKind k : {GainKind::Attention, GainKind::Unknown, GainKind::None})
+  for (GainKind k : {GainKind::Attention, GainKind::Unknown, GainKind::WholeView, GainKind::None})
     if (name == gainName(k)) return k;
-  throw Error("unknown information_gain '" + name + "' (attention, unknown, none)");
+  throw Error("unknown information_gain '" + name + "' (attention, unknown, whole_view, none)");
 }
 
 PlannerConfig loadPlannerConfig(const std::filesystem::path& file) {
@@ -213,6 +228,16 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
   out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "max_attempts" << YAML::Value << c.max_attempts;
   out << YAML::EndMap;
+  if (c.gain_kind == GainKind::WholeView) {
+    const WholeViewConfig& w = c.whole_view;
+    out << YAML::Key << "whole_view" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "lambda" << YAML::Value << w.lambda;
+    out << YAML::Key << "whole_threshold" << YAML::Value << w.whole_threshold;
+    out << YAML::Key << "unknown_occupancy" << YAML::Value << w.visibility.unknown_occupancy;
+    out << YAML::Key << "surface_samples" << YAML::Value << w.visibility.surface_samples;
+    out << YAML::Key << "exclusion_margin" << YAML::Value << w.visibility.exclusion_margin;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -11,6 +11,7 @@
 #include <fvp/perception/point_cloud.hpp>
 #include <fvp/perception/target_cluster.hpp>
 #include <fvp/planning/frame_perception.hpp>
+#include <fvp/planning/move_time.hpp>
 #include <fvp/planning/session.hpp>
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
@@ -145,6 +146,7 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
   const CpuStopwatch update;
   map->insert(cloud);
   refreshEnvironment();
+  if (tracksFruitlets()) trackFruitlets(frame);
   last_map_update_s = budget.cost(Phase::MapUpdate, update.seconds());
   record.map_update_s = budget.charge(Phase::MapUpdate, update.seconds());
 
@@ -167,6 +169,29 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
   record.unknown_m3 = map->unknownVolumeInAttention();
 }
 
+void SessionState::trackFruitlets(const CameraFrame& frame) {
+  const VisibilityOptions& visibility = config.planner.whole_view.visibility;
+  for (const TrackedDetection& d : tracker.addFrame(frame.disparity, frame.mask, frame.pose,
+                                                    config.camera, result.attention)) {
+    const std::size_t i = static_cast<std::size_t>(d.track);
+    const FruitletSphere& sphere = tracker.tracks()[i].sphere;
+    // The mask tells what the camera saw of it, the map what stood in front
+    // (a first partial view sets the radius itself, so its mask looks whole).
+    tracker.observe(i, std::min(maskCoverage(d.pixels, d.depth, sphere.radius, config.camera),
+                                visibleFraction(*map, config.camera, frame.pose, sphere, visibility)));
+  }
+}
+
+WholeViewInputs SessionState::wholeViewInputs() const {
+  if (!tracksFruitlets()) return {};
+  const InverseKinematics& ik = motion->ik();
+  const JointVector from = joints;
+  const double latency = config.capture_latency_s;
+  return {tracker.tracks(), [&ik, from, latency](const Pose& pose) {
+            return estimatedMoveSeconds(ik, from, pose) + latency;
+          }};
+}
+
 void SessionState::finishStep(StepRecord record) {
   record.budget_used_s = budget.used();
   result.steps.push_back(record);
@@ -182,7 +207,7 @@ std::optional<Move> SessionState::tryRound(StepRecord& record, int idle_rounds, 
   if (idle_rounds >= kRelaxAfterRounds) relaxed = true;
   const Pose current = model.cameraPose(joints);
   ProposalRound round = planner->propose(*map, config.camera, current, &workspace, config.threads,
-                                         idle_rounds >= kFallbackAfterRounds);
+                                         idle_rounds >= kFallbackAfterRounds, wholeViewInputs());
   ++record.rounds;
   record.sampling_s += budget.charge(Phase::Sampling, round.sampling_seconds);
   if (round.exhausted) {
@@ -194,7 +219,9 @@ std::optional<Move> SessionState::tryRound(StepRecord& record, int idle_rounds, 
   record.sampled += round.sampled;
   record.targets = round.targets;
   record.fallback = round.fallback;
-  if (relaxed)
+  // The whole-view utility already prefers what is left to see; relaxing
+  // only drops its threshold.
+  if (relaxed && !tracksFruitlets())
     for (Candidate& c : round.candidates) setRelaxedUtility(c);
   UtilityHeap heap(std::move(round.candidates));
   const double threshold =

@@ -38,6 +38,35 @@ JointVector jointsFromYaml(const YAML::Node& node, const fs::path& file) {
   return q;
 }
 
+YAML::Node tracksToYaml(const std::vector<FruitletTrack>& tracks) {
+  YAML::Node node(YAML::NodeType::Sequence);
+  for (const FruitletTrack& t : tracks) {
+    YAML::Node n;
+    n["centre"] = vector3ToYaml(t.sphere.centre);
+    n["radius"] = exact(t.sphere.radius);
+    n["best_visible"] = exact(t.best_visible);
+    n["views"] = t.views;
+    node.push_back(n);
+  }
+  return node;
+}
+
+std::vector<FruitletTrack> tracksFromYaml(const YAML::Node& node, const fs::path& file) {
+  if (!node.IsSequence()) throw Error(file, "fruitlets must be a list");
+  std::vector<FruitletTrack> tracks;
+  for (const YAML::Node& n : node) {
+    FruitletTrack t;
+    t.sphere.centre = requireVector3(n, "centre", file);
+    t.sphere.radius = required<double>(n, "radius", file);
+    t.best_visible = required<double>(n, "best_visible", file);
+    t.views = required<int>(n, "views", file);
+    if (!(t.sphere.radius > 0) || !(t.best_visible >= 0 && t.best_visible <= 1) || t.views < 1)
+      throw Error(file, "a fruitlet needs radius > 0, best_visible in [0, 1] and views >= 1");
+    tracks.push_back(t);
+  }
+  return tracks;
+}
+
 YAML::Node moveToYaml(const Move& move, const StepRecord& record) {
   YAML::Node node;
   const Candidate& c = move.candidate;
@@ -156,6 +185,7 @@ void Session::save(const fs::path& folder) const {
     node["planner"]["rng"].push_back(std::to_string(word));
   node["planner"]["next_even"] = planner.next_even;
   if (planner.tour_start) node["planner"]["tour_start"] = vector3ToYaml(*planner.tour_start);
+  if (s.tracksFruitlets()) node["fruitlets"] = tracksToYaml(s.tracker.tracks());
   if (s.pending) node["pending"] = moveToYaml(*s.pending, s.pending_record);
   fs::create_directories(folder);
   writeMapFiles(*s.map, folder / "map");
@@ -200,6 +230,8 @@ std::unique_ptr<Session> Session::resume(const SessionConfig& config, RobotModel
   s->result.initial_unknown_m3 = required<double>(node, "initial_unknown_m3", file);
   s->result.stop_reason = parseStopReason(required<std::string>(node, "stop_reason", file), file);
   s->earlier_wall_s = required<double>(node, "wall_s", file);
+  if (s->tracksFruitlets())
+    s->tracker.setTracks(tracksFromYaml(requireKey(node, "fruitlets", file), file));
   if (node["pending"]) {
     Move move;
     moveFromYaml(node["pending"], file, s->model, move, s->pending_record);

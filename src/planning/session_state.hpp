@@ -9,6 +9,7 @@
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/map/dual_map.hpp>
 #include <fvp/planning/frame_perception.hpp>
+#include <fvp/planning/fruitlet_tracker.hpp>
 #include <fvp/planning/session.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <memory>
@@ -29,6 +30,7 @@ struct SessionState {
   FramePerception perception;
   std::optional<DualMap> map;
   std::optional<ViewpointPlanner> planner;
+  FruitletTracker tracker;  // the whole-view planner's fruitlets (fed only for it)
 
   JointVector joints = JointVector::Zero();  // where the robot is
   std::uint64_t motion_stream = 1000;        // motion-planning seeds: Rng(seed).fork(++stream)
@@ -44,6 +46,11 @@ struct SessionState {
   void startMap(const AttentionRegion& attention);
   void startPlanner(const Pose& first_view);
   void refreshEnvironment();
+  bool tracksFruitlets() const { return config.planner.gain_kind == GainKind::WholeView; }
+  /// Feeds a frame's detections to the tracker and records how much of each
+  /// fruitlet it saw (after the frame is in the map).
+  void trackFruitlets(const CameraFrame& frame);
+  WholeViewInputs wholeViewInputs() const;
   /// Completes, integrates and writes a frame; fills the record's map fields.
   void integrate(CameraFrame frame, StepRecord& record);
   void finishStep(StepRecord record);

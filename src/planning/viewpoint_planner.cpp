@@ -6,6 +6,7 @@
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
+#include <cmath>
 #include <limits>
 
 namespace fvp {
@@ -24,7 +25,7 @@ double ViewpointPlanner::threshold() const {
 }
 
 std::vector<Candidate> ViewpointPlanner::sample(const DualMap& map, ProposalRound& round,
-                                                bool fallback) {
+                                                bool fallback, const WholeViewInputs& whole) {
   const SamplingConfig& s = config_.sampling;
   switch (config_.sampler) {
     case SamplerKind::RoiFibonacci:
@@ -32,13 +33,17 @@ std::vector<Candidate> ViewpointPlanner::sample(const DualMap& map, ProposalRoun
       std::vector<Eigen::Vector3d> targets;
       if (!fallback) targets = roiFrontierTargets(map);
       round.targets = targets.size();
+      std::vector<Candidate> candidates;
       if (targets.empty()) {
         round.fallback = true;
-        return sampleAroundRegion(attention_, s, robot_side_, rng_);
+        candidates = sampleAroundRegion(attention_, s, robot_side_, rng_);
+      } else {
+        candidates = config_.sampler == SamplerKind::RoiFibonacci
+                         ? sampleFibonacciAroundTargets(targets, s, robot_side_, rng_)
+                         : sampleRandomAroundTargets(targets, s, robot_side_, rng_);
       }
-      return config_.sampler == SamplerKind::RoiFibonacci
-                 ? sampleFibonacciAroundTargets(targets, s, robot_side_, rng_)
-                 : sampleRandomAroundTargets(targets, s, robot_side_, rng_);
+      if (config_.gain_kind == GainKind::WholeView) addFruitletViews(whole, candidates);
+      return candidates;
     }
     case SamplerKind::RandomSphere:
       return sampleRandomOnSphere(attention_, s, robot_side_, rng_);
@@ -49,8 +54,34 @@ std::vector<Candidate> ViewpointPlanner::sample(const DualMap& map, ProposalRoun
   return {};
 }
 
+void ViewpointPlanner::addFruitletViews(const WholeViewInputs& whole,
+                                        std::vector<Candidate>& candidates) {
+  SamplingConfig around = config_.sampling;
+  around.max_targets = std::numeric_limits<int>::max();  // every fruitlet not yet seen whole
+  const std::vector<Eigen::Vector3d> fruitlets =
+      unfinishedFruitlets(whole.tracks, config_.whole_view.whole_threshold);
+  for (Candidate& c : sampleFibonacciAroundTargets(fruitlets, around, robot_side_, rng_)) {
+    c.index = static_cast<int>(candidates.size());
+    candidates.push_back(std::move(c));
+  }
+}
+
+void ViewpointPlanner::scoreWholeView(const DualMap& map, const StereoCamera& camera,
+                                      const WholeViewInputs& whole,
+                                      std::vector<Candidate>& candidates) const {
+  const WholeViewConfig& w = config_.whole_view;
+  for (Candidate& c : candidates) {
+    c.whole_gain = wholeViewGain(map, camera, c.pose, whole.tracks, w.visibility);
+    c.seconds = whole.seconds ? whole.seconds(c.pose) : 1.0;
+    c.utility = std::isfinite(c.seconds) && c.seconds > 0
+                    ? (c.whole_gain + w.lambda * c.ig) / c.seconds
+                    : -std::numeric_limits<double>::infinity();  // unreachable
+  }
+}
+
 void ViewpointPlanner::score(const DualMap& map, const StereoCamera& camera, const Pose& current,
-                             unsigned threads, std::vector<Candidate>& candidates) const {
+                             unsigned threads, const WholeViewInputs& whole,
+                             std::vector<Candidate>& candidates) const {
   if (!config_.usesGain()) {  // naive samplers: tried in sampling order, utility 0
     for (Candidate& c : candidates) c.cost = (c.position() - current.translation()).norm();
     return;
@@ -63,24 +94,26 @@ void ViewpointPlanner::score(const DualMap& map, const StereoCamera& camera, con
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];
     c.gain = gains[i];
-    c.ig = config_.gain_kind == GainKind::Attention ? c.gain.attention : c.gain.unknown;
+    c.ig = config_.gain_kind == GainKind::Unknown ? c.gain.unknown : c.gain.attention;
     setUtility(c, current.translation(), config_.alpha);
   }
+  if (config_.gain_kind == GainKind::WholeView) scoreWholeView(map, camera, whole, candidates);
 }
 
 ProposalRound ViewpointPlanner::propose(const DualMap& map, const StereoCamera& camera,
                                         const Pose& current, const WorkspaceTree* workspace,
-                                        unsigned threads, bool fallback) {
+                                        unsigned threads, bool fallback,
+                                        const WholeViewInputs& whole) {
   ProposalRound round;
   const CpuStopwatch sampling;
   if (config_.sampler == SamplerKind::EvenSphere && !tour_start_)
     orderEvenSphere(current.translation());
-  round.candidates = sample(map, round, fallback);
+  round.candidates = sample(map, round, fallback, whole);
   round.sampled = round.candidates.size();
   if (workspace) keepInWorkspace(round.candidates, *workspace);
   round.sampling_seconds = sampling.seconds();
   const CpuStopwatch gain;
-  score(map, camera, current, threads, round.candidates);
+  score(map, camera, current, threads, whole, round.candidates);
   round.gain_seconds = gain.seconds();
   return round;
 }

@@ -115,6 +115,37 @@ TEST(ViewpointPlanner, NonAttentionVariantUsesUnknownGain) {
   for (const auto& c : round.candidates) EXPECT_DOUBLE_EQ(c.ig, c.gain.unknown);
 }
 
+TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainPerSecond) {
+  const fvp::DualMap map = observedMap();
+  fvp::PlannerConfig config = fvpConfig();
+  config.gain_kind = fvp::GainKind::WholeView;
+  const Eigen::Vector3d side(0, -1, 0);
+  const fvp::Pose current = fvp::lookAt(region().center + 0.4 * side, region().center);
+  // One fruitlet seen whole, one only a third: views are sampled around the
+  // second alone, and every view costs its distance (as seconds) plus 1.
+  fvp::WholeViewInputs whole;
+  const Eigen::Vector3d hidden = region().center + Eigen::Vector3d(0.02, 0, 0.01);
+  whole.tracks = {{{region().center, 0.006}, 1.0, 3}, {{hidden, 0.005}, 0.3, 1}};
+  whole.seconds = [&](const fvp::Pose& p) {
+    return 1.0 + (p.translation() - current.translation()).norm();
+  };
+  fvp::ViewpointPlanner plain(fvpConfig(), region(), side, 7);
+  const std::size_t roi_views = plain.propose(map, smallCamera(), current, nullptr).candidates.size();
+  fvp::ViewpointPlanner planner(config, region(), side, 7);
+  const fvp::ProposalRound round =
+      planner.propose(map, smallCamera(), current, nullptr, 1, false, whole);
+  ASSERT_EQ(round.candidates.size(), roi_views + 5);
+  int around_hidden = 0;
+  for (const fvp::Candidate& c : round.candidates) {
+    around_hidden += c.target == hidden;
+    EXPECT_GE(c.whole_gain, 0.0);
+    EXPECT_LE(c.whole_gain, 0.7 + 1e-12);  // only the second fruitlet can gain, at most 1 - 0.3
+    EXPECT_DOUBLE_EQ(c.seconds, whole.seconds(c.pose));
+    EXPECT_NEAR(c.utility, (c.whole_gain + config.whole_view.lambda * c.ig) / c.seconds, 1e-12);
+  }
+  EXPECT_EQ(around_hidden, 5);
+}
+
 /// EDS with the paper's six views, facing -y.
 fvp::ViewpointPlanner sixViewEds() {
   fvp::PlannerConfig config;

@@ -18,7 +18,11 @@ struct Candidate {
   ViewpointGain gain;
   double ig = std::numeric_limits<double>::quiet_NaN();
   double cost = 0;     // Euclidean distance from the current camera position, metres
-  double utility = 0;  // IG - alpha * cost (0 for the naive samplers)
+  double utility = 0;  // IG - alpha * cost (0 for the naive samplers); fvp-whole: gain per second
+  // fvp-whole (whole_view_gain.hpp): the whole-view gain and the estimated
+  // seconds to reach the view and capture there.
+  double whole_gain = std::numeric_limits<double>::quiet_NaN();
+  double seconds = std::numeric_limits<double>::quiet_NaN();
 
   Eigen::Vector3d position() const { return pose.translation(); }
 };

@@ -5,7 +5,7 @@
 //   name: fvp
 //   description: one line
 //   sampler: roi_fibonacci | roi_random | random_sphere | even_sphere
-//   information_gain: attention | unknown | none
+//   information_gain: attention | unknown | whole_view | none
 //   map: {mode: dual | single_coarse | single_fine, coarse_resolution, fine_resolution,
 //         max_range}
 //   sampling: {sensor_distance, min_distance, max_distance, cap_half_angle_deg,
@@ -14,6 +14,8 @@
 //   gain: {rays_x, rays_y, max_range}
 //   utility: {alpha, threshold}
 //   motion: {max_attempts}
+//   whole_view: {lambda, whole_threshold, unknown_occupancy, surface_samples,
+//                exclusion_margin}   (information_gain: whole_view only)
 //
 // Every key but name and sampler is optional (defaults below).
 
@@ -21,6 +23,7 @@
 #include <fvp/map/dual_map.hpp>
 #include <fvp/map/information_gain.hpp>
 #include <fvp/planning/sampling.hpp>
+#include <fvp/planning/whole_view_gain.hpp>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,7 @@ enum class SamplerKind {
 enum class GainKind {
   Attention,  // FVP's attention IG
   Unknown,    // unobserved-voxel IG (NAG-FVP, RVP)
+  WholeView,  // fvp-whole: whole-view gain + attention IG per second (whole_view_gain.hpp)
   None,       // naive samplers: no IG
 };
 
@@ -55,6 +59,7 @@ struct PlannerConfig {
   double alpha = 0.2;      // utility cost weight, per metre
   double threshold = 0.0;  // a candidate is tried only when its utility is above this
   int max_attempts = 16;   // IK + motion-planning attempts per heap before resampling
+  WholeViewConfig whole_view;  // GainKind::WholeView
 
   /// Whether the variant ranks candidates by utility (IG variants).
   bool usesGain() const { return gain_kind != GainKind::None; }

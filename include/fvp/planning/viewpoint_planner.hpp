@@ -14,7 +14,9 @@
 #include <fvp/core/rng.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/dual_map.hpp>
+#include <functional>
 #include <fvp/planning/candidate.hpp>
+#include <fvp/planning/fruitlet_tracker.hpp>
 #include <fvp/planning/planner_config.hpp>
 #include <optional>
 #include <vector>
@@ -22,6 +24,15 @@
 namespace fvp {
 
 class WorkspaceTree;
+
+/// What the whole-view planner (information_gain: whole_view) scores with
+/// beside the map: the fruitlets tracked so far, and the estimated seconds
+/// to reach a camera pose and capture there. Without them (fvp-plan on
+/// files) it has no fruitlets and every view costs one second.
+struct WholeViewInputs {
+  std::vector<FruitletTrack> tracks;
+  std::function<double(const Pose&)> seconds;
+};
 
 struct ProposalRound {
   std::vector<Candidate> candidates;  // in the workspace, scored
@@ -43,10 +54,11 @@ class ViewpointPlanner {
   /// One sampling round at the current camera pose. `workspace` may be null
   /// (no filter). `fallback` forces sampling around the Attention Region for
   /// the ROI samplers (as when no ROI frontier exists). IG rays are cast on
-  /// `threads` threads (0 = all cores).
+  /// `threads` threads (0 = all cores). `whole` is read by the whole-view
+  /// planner only.
   ProposalRound propose(const DualMap& map, const StereoCamera& camera, const Pose& current,
                         const WorkspaceTree* workspace, unsigned threads = 1,
-                        bool fallback = false);
+                        bool fallback = false, const WholeViewInputs& whole = {});
 
   /// Tells the planner how a round ended: the executed candidate, or none when
   /// every candidate tried failed (EDS then moves past them all).
@@ -71,9 +83,15 @@ class ViewpointPlanner {
   const Eigen::Vector3d& robotSide() const { return robot_side_; }
 
  private:
-  std::vector<Candidate> sample(const DualMap& map, ProposalRound& round, bool fallback);
+  std::vector<Candidate> sample(const DualMap& map, ProposalRound& round, bool fallback,
+                                const WholeViewInputs& whole);
   void score(const DualMap& map, const StereoCamera& camera, const Pose& current, unsigned threads,
-             std::vector<Candidate>& candidates) const;
+             const WholeViewInputs& whole, std::vector<Candidate>& candidates) const;
+
+  /// fvp-whole: a Fibonacci cap around every fruitlet not yet seen whole.
+  void addFruitletViews(const WholeViewInputs& whole, std::vector<Candidate>& candidates);
+  void scoreWholeView(const DualMap& map, const StereoCamera& camera,
+                      const WholeViewInputs& whole, std::vector<Candidate>& candidates) const;
 
   /// EDS visits its sphere in the shortest open tour from the first pose it
   /// plans from (fvp/planning/tour.hpp), not in spiral order.

@@ -1,0 +1,33 @@
+# fvp-whole: beyond the paper (docs/design.md#whole-view-planner). FVP's dual
+# map and Attention-Region discovery; each candidate is scored by the
+# whole-view gain it buys per second of robot time,
+#   U = [sum_i max(0, v_i(c) - v_i*) + lambda * IG_attention(c)] / T(c).
+name: fvp-whole
+description: "Whole-view planner: FVP's dual map and ROI sampling plus views around every fruitlet not yet seen whole, scored by visible-share gain + attention IG per second of robot time"
+sampler: roi_fibonacci
+information_gain: whole_view
+map:
+  mode: dual
+  coarse_resolution: 0.01
+  fine_resolution: 0.003
+  max_range: 0.6
+sampling:
+  sensor_distance: 0.40
+  cap_half_angle_deg: 60
+  points_per_target: 8
+  max_targets: 16
+  fallback_points: 48
+gain:
+  rays_x: 32
+  rays_y: 24
+  max_range: 0.6
+utility:
+  threshold: 0.0              # try a view only when it buys something
+motion:
+  max_attempts: 16
+whole_view:
+  lambda: 1.0                 # see docs/design.md#whole-view-planner for the choice
+  whole_threshold: 0.9        # sizing's whole-view fill gate is 0.9
+  unknown_occupancy: 0.5
+  surface_samples: 24
+  exclusion_margin: 0.004

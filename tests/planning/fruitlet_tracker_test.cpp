@@ -1,0 +1,121 @@
+// The online fruitlet tracker against known geometry: spheres rendered by
+// ray casting into a disparity and a label mask, seen from two poses with a
+// pose drift between them; and its association core on bare positions.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fvp/planning/fruitlet_tracker.hpp>
+#include <opencv2/core.hpp>
+
+namespace fvp {
+namespace {
+
+StereoCamera camera() { return StereoCamera(1000, 1000, 319.5, 239.5, 640, 480, 0.06); }
+
+struct Rendered {
+  cv::Mat disparity, mask;
+};
+
+/// Disparity and labels (sphere i is label i + 1) seen from `pose`; the
+/// nearest sphere wins a pixel.
+Rendered render(const std::vector<FruitletSphere>& spheres, const Pose& pose) {
+  const StereoCamera cam = camera();
+  Rendered out{cv::Mat(cam.height(), cam.width(), CV_32FC1, cv::Scalar(0)),
+               cv::Mat(cam.height(), cam.width(), CV_16UC1, cv::Scalar(0))};
+  const Eigen::Vector3d eye = pose.translation();
+  for (int v = 0; v < cam.height(); ++v)
+    for (int u = 0; u < cam.width(); ++u) {
+      const Eigen::Vector3d ray = pose.linear() * cam.ray(u, v);
+      double best = INFINITY;
+      for (std::size_t i = 0; i < spheres.size(); ++i) {
+        const Eigen::Vector3d oc = eye - spheres[i].centre;
+        const double b = oc.dot(ray), c = oc.squaredNorm() - spheres[i].radius * spheres[i].radius;
+        if (b * b - c < 0) continue;
+        const double t = -b - std::sqrt(b * b - c);
+        if (t > 0 && t < best) {
+          best = t;
+          const double depth = (pose.inverse() * (eye + t * ray)).z();
+          out.disparity.at<float>(v, u) = static_cast<float>(cam.fx() * cam.baseline() / depth);
+          out.mask.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(i + 1);
+        }
+      }
+    }
+  return out;
+}
+
+const std::vector<FruitletSphere> kCluster = {{{0.00, 0.0, 1.00}, 0.005},
+                                              {{0.02, 0.0, 1.00}, 0.006},
+                                              {{0.00, 0.0, 1.02}, 0.0045}};
+
+TEST(FruitletTracker, FindsEachFruitletWithItsCentreAndRadius) {
+  FruitletTracker tracker;
+  const Pose pose = lookAt({0.01, -0.4, 1.01}, {0.01, 0, 1.01});
+  const Rendered r = render(kCluster, pose);
+  const auto detections = tracker.addFrame(r.disparity, r.mask, pose, camera(), std::nullopt);
+  ASSERT_EQ(detections.size(), 3u);
+  ASSERT_EQ(tracker.tracks().size(), 3u);
+  for (const TrackedDetection& d : detections) {
+    const FruitletSphere& truth = kCluster[static_cast<std::size_t>(d.label - 1)];
+    const FruitletTrack& t = tracker.tracks()[static_cast<std::size_t>(d.track)];
+    EXPECT_LT((t.sphere.centre - truth.centre).norm(), 0.0015) << d.label;
+    EXPECT_NEAR(t.sphere.radius, truth.radius, 0.05 * truth.radius) << d.label;
+    EXPECT_NEAR(maskCoverage(d.pixels, d.depth, truth.radius, camera()), 1.0, 0.05) << d.label;
+  }
+}
+
+TEST(FruitletTracker, ASecondViewWithPoseDriftJoinsTheSameTracks) {
+  FruitletTracker tracker;
+  const Pose first = lookAt({0.01, -0.4, 1.01}, {0.01, 0, 1.01});
+  const Rendered a = render(kCluster, first);
+  const auto da = tracker.addFrame(a.disparity, a.mask, first, camera(), std::nullopt);
+  // The second view from 30 degrees aside; its recorded pose is 6 mm off
+  // (the cluster, seen through it, shifts by that much).
+  const Pose second = lookAt({0.21, -0.35, 1.05}, {0.01, 0, 1.01});
+  const Rendered b = render(kCluster, second);
+  Pose drifted = second;
+  drifted.translation() += Eigen::Vector3d(0.006, 0, 0);
+  const auto db = tracker.addFrame(b.disparity, b.mask, drifted, camera(), std::nullopt);
+  ASSERT_EQ(tracker.tracks().size(), 3u);
+  ASSERT_EQ(db.size(), 3u);
+  for (const TrackedDetection& d : db) {
+    const auto same = std::find_if(da.begin(), da.end(),
+                                   [&](const TrackedDetection& x) { return x.label == d.label; });
+    ASSERT_NE(same, da.end());
+    EXPECT_EQ(d.track, same->track) << d.label;
+    EXPECT_EQ(tracker.tracks()[static_cast<std::size_t>(d.track)].views, 2);
+  }
+}
+
+TEST(FruitletTracker, AHalfHiddenMaskCoversHalfItsDisc) {
+  const Pose pose = lookAt({0, -0.4, 1}, {0, 0, 1});
+  const Rendered r = render({kCluster[0]}, pose);
+  cv::Mat half = r.mask.clone();
+  half.colRange(320, half.cols).setTo(0);  // the image centre column is 319.5
+  const int pixels = cv::countNonZero(half);
+  const double depth = 0.4;
+  EXPECT_NEAR(maskCoverage(pixels, depth, 0.005, camera()), 0.5, 0.03);
+  EXPECT_EQ(maskCoverage(0, depth, 0.005, camera()), 0.0);
+}
+
+TEST(FruitletAssociation, OffsetIsTheMedianAndIgnoresAnOutlier) {
+  const std::vector<Eigen::Vector3d> tracks = {{0, 0, 1}, {0.02, 0, 1}, {0, 0, 1.02}, {0.04, 0, 1}};
+  const Eigen::Vector3d shift(0.004, -0.002, 0.003);
+  std::vector<Eigen::Vector3d> detections;
+  for (const Eigen::Vector3d& t : tracks) detections.push_back(t - shift);
+  detections[3] += Eigen::Vector3d(0.009, 0, 0);  // one detection far off
+  const Eigen::Vector3d offset = frameOffset(tracks, detections, TrackerOptions{});
+  EXPECT_LT((offset - shift).norm(), 1e-12);
+}
+
+TEST(FruitletAssociation, OneToOneNearestWithinTheGate) {
+  const std::vector<Eigen::Vector3d> tracks = {{0, 0, 0}, {0.01, 0, 0}};
+  // Detection 0 is nearest to track 0; detection 1 is also nearest to track
+  // 0 but farther, so it takes track 1; detection 2 is beyond every gate.
+  const std::vector<Eigen::Vector3d> detections = {{0.001, 0, 0}, {0.004, 0, 0}, {0.1, 0, 0}};
+  EXPECT_EQ(associateNearest(tracks, detections, 0.008), (std::vector<int>{0, 1, -1}));
+  EXPECT_EQ(associateNearest({}, detections, 0.008), (std::vector<int>{-1, -1, -1}));
+}
+
+}  // namespace
+}  // namespace fvp
