@@ -28,6 +28,8 @@ motion:
 whole_view:
   lambda: 1.0                 # see docs/design.md#whole-view-planner for the choice
   whole_threshold: 0.9        # sizing's whole-view fill gate is 0.9
-  unknown_occupancy: 0.5
+  unknown_free_path: 0.03     # canopy not yet seen: exp(-s / 0.03 m) through a voxel of edge s
+  min_views: 3                # frames sizing's association needs
+  view_gain: 0.5
   surface_samples: 24
   exclusion_margin: 0.004

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <fvp/core/error.hpp>
+#include <fvp/io/csv.hpp>
 #include <fvp/perception/centroids.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
 #include <map>
@@ -47,6 +48,7 @@ std::map<int, MaskSize> maskSizes(const cv::Mat& labels) {
 std::vector<TrackedDetection> FruitletTracker::addFrame(
     const cv::Mat& disparity, const cv::Mat& mask, const Pose& pose, const StereoCamera& camera,
     const std::optional<AttentionRegion>& attention) {
+  mergeOverlapping();
   const cv::Mat labels = wideLabels(mask);
   const std::map<int, MaskSize> sizes = maskSizes(labels);
   const Pose world_to_camera = pose.inverse();
@@ -82,9 +84,42 @@ std::vector<TrackedDetection> FruitletTracker::addFrame(
   return detections;
 }
 
+void FruitletTracker::mergeOverlapping() {
+  std::vector<FruitletSphere> spheres;
+  for (const FruitletTrack& t : tracks_) spheres.push_back(t.sphere);
+  const auto pairs = overlappingTracks(spheres, options_.merge_fraction);
+  if (pairs.empty()) return;
+  std::vector<bool> merged(tracks_.size(), false);
+  for (const auto& [kept, gone] : pairs) {
+    FruitletTrack& a = tracks_[kept];
+    const FruitletTrack& b = tracks_[gone];
+    a.sphere.centre = (a.sphere.centre * a.views + b.sphere.centre * b.views) / (a.views + b.views);
+    a.sphere.radius = std::max(a.sphere.radius, b.sphere.radius);
+    a.best_visible = std::max(a.best_visible, b.best_visible);
+    a.views += b.views;
+    merged[gone] = true;
+  }
+  std::vector<FruitletTrack> kept;
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (!merged[i]) kept.push_back(tracks_[i]);
+  tracks_ = std::move(kept);
+}
+
 void FruitletTracker::observe(std::size_t index, double visible) {
   if (index >= tracks_.size()) throw Error("tracker: no track " + std::to_string(index));
   tracks_[index].best_visible = std::max(tracks_[index].best_visible, visible);
+}
+
+void writeFruitletsCsv(const std::filesystem::path& file, const std::vector<FruitletTrack>& tracks) {
+  CsvTable table({"fruitlet", "x", "y", "z", "radius_m", "best_visible", "views"});
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const FruitletTrack& t = tracks[i];
+    const Eigen::Vector3d& c = t.sphere.centre;
+    table.addRow({std::to_string(i), formatNumber(c.x()), formatNumber(c.y()), formatNumber(c.z()),
+                  formatNumber(t.sphere.radius), formatNumber(t.best_visible),
+                  std::to_string(t.views)});
+  }
+  table.write(file);
 }
 
 }  // namespace fvp

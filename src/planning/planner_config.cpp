@@ -80,7 +80,9 @@ void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesy
   if (!node) return;
   read(node, "lambda", w.lambda, Range::closed(0, 1e6), what);
   read(node, "whole_threshold", w.whole_threshold, Range::closed(0, 1), what);
-  read(node, "unknown_occupancy", w.visibility.unknown_occupancy, Range::closed(0, 1), what);
+  read(node, "unknown_free_path", w.visibility.unknown_free_path, Range::positive(1e6), what);
+  read(node, "min_views", w.min_views, Range::closed(0, 1000), what);
+  read(node, "view_gain", w.view_gain, Range::closed(0, 1e6), what);
   read(node, "surface_samples", w.visibility.surface_samples, Range::closed(1, 4096), what);
   read(node, "exclusion_margin", w.visibility.exclusion_margin, Range::closed(0, 0.1), what);
 }
@@ -233,7 +235,9 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
     out << YAML::Key << "whole_view" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "lambda" << YAML::Value << w.lambda;
     out << YAML::Key << "whole_threshold" << YAML::Value << w.whole_threshold;
-    out << YAML::Key << "unknown_occupancy" << YAML::Value << w.visibility.unknown_occupancy;
+    out << YAML::Key << "unknown_free_path" << YAML::Value << w.visibility.unknown_free_path;
+    out << YAML::Key << "min_views" << YAML::Value << w.min_views;
+    out << YAML::Key << "view_gain" << YAML::Value << w.view_gain;
     out << YAML::Key << "surface_samples" << YAML::Value << w.visibility.surface_samples;
     out << YAML::Key << "exclusion_margin" << YAML::Value << w.visibility.exclusion_margin;
     out << YAML::EndMap;

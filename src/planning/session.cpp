@@ -340,6 +340,7 @@ RunResult Session::finish() {
     writeMapFiles(*s.map, s.config.output);
   }
   writeRunCsv(s.capture.file("run.csv"), r.steps);
+  if (s.tracksFruitlets()) writeFruitletsCsv(s.capture.file("fruitlets.csv"), s.tracker.tracks());
   r.wall_s = s.wall.seconds() + s.earlier_wall_s;
   writeSessionYaml(s);
   return r;

@@ -59,7 +59,7 @@ void ViewpointPlanner::addFruitletViews(const WholeViewInputs& whole,
   SamplingConfig around = config_.sampling;
   around.max_targets = std::numeric_limits<int>::max();  // every fruitlet not yet seen whole
   const std::vector<Eigen::Vector3d> fruitlets =
-      unfinishedFruitlets(whole.tracks, config_.whole_view.whole_threshold);
+      unfinishedFruitlets(whole.tracks, config_.whole_view);
   for (Candidate& c : sampleFibonacciAroundTargets(fruitlets, around, robot_side_, rng_)) {
     c.index = static_cast<int>(candidates.size());
     candidates.push_back(std::move(c));
@@ -71,7 +71,7 @@ void ViewpointPlanner::scoreWholeView(const DualMap& map, const StereoCamera& ca
                                       std::vector<Candidate>& candidates) const {
   const WholeViewConfig& w = config_.whole_view;
   for (Candidate& c : candidates) {
-    c.whole_gain = wholeViewGain(map, camera, c.pose, whole.tracks, w.visibility);
+    c.whole_gain = wholeViewGain(map, camera, c.pose, whole.tracks, w);
     c.seconds = whole.seconds ? whole.seconds(c.pose) : 1.0;
     c.utility = std::isfinite(c.seconds) && c.seconds > 0
                     ? (c.whole_gain + w.lambda * c.ig) / c.seconds

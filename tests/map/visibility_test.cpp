@@ -76,12 +76,13 @@ TEST(Visibility, TheFruitletsOwnVoxelsDoNotHideIt) {
   EXPECT_NEAR(visibleFraction(map, camera(), lookAt(kEye, kFruitlet), kSphere, fine()), 1.0, 1e-9);
 }
 
-TEST(Visibility, UnknownVoxelsAreHalfOccupied) {
+TEST(Visibility, UnknownSpaceHidesByItsFreePath) {
   const DualMap map(region());  // nothing observed
   VisibilityOptions o = fine();
+  o.unknown_free_path = 1e-4;  // opaque
   EXPECT_LT(visibleFraction(map, camera(), lookAt(kEye, kFruitlet), kSphere, o), 1e-6);
-  o.unknown_occupancy = 0;
-  EXPECT_NEAR(visibleFraction(map, camera(), lookAt(kEye, kFruitlet), kSphere, o), 1.0, 1e-9);
+  o.unknown_free_path = 1e9;  // clear
+  EXPECT_NEAR(visibleFraction(map, camera(), lookAt(kEye, kFruitlet), kSphere, o), 1.0, 1e-6);
 }
 
 TEST(Visibility, OutOfViewOrRangeIsHidden) {
@@ -95,10 +96,15 @@ TEST(Visibility, OutOfViewOrRangeIsHidden) {
 
 TEST(Visibility, RayVisibilityMultipliesUnknownVoxels) {
   const DualMap map(region());
-  // 9 fine voxels of 3 mm along x from a voxel boundary, none observed.
+  // 9 fine voxels of 3 mm along x from a voxel boundary, none observed:
+  // exp(-0.003 / 0.03) each.
   const double v = rayVisibility(map, Eigen::Vector3d(0.0001, 0.0015, 1.0015),
-                                 Eigen::Vector3d::UnitX(), 0.027 - 0.0002, 0.5);
-  EXPECT_NEAR(v, std::pow(0.5, 9), 1e-12);
+                                 Eigen::Vector3d::UnitX(), 0.027 - 0.0002, 0.03);
+  EXPECT_NEAR(v, std::exp(-9 * 0.1), 1e-12);
+  // Outside the Attention Region the coarse 1 cm voxels answer: 3 of them.
+  const double coarse = rayVisibility(map, Eigen::Vector3d(0.5001, 0.5005, 1.0005),
+                                      Eigen::Vector3d::UnitX(), 0.0298, 0.03);
+  EXPECT_NEAR(coarse, std::exp(-3 * 0.01 / 0.03), 1e-12);
 }
 
 }  // namespace

@@ -117,5 +117,17 @@ TEST(FruitletAssociation, OneToOneNearestWithinTheGate) {
   EXPECT_EQ(associateNearest({}, detections, 0.008), (std::vector<int>{-1, -1, -1}));
 }
 
+TEST(FruitletAssociation, OverlappingTracksMergeNearestFirst) {
+  // 0 and 1 interpenetrate (4 mm apart, radii 5 mm), 1 and 2 touch (10 mm,
+  // radii 5 mm) and are two fruitlets; 3 overlaps 2 less than 0 and 1 do.
+  const std::vector<FruitletSphere> spheres = {{{0, 0, 0}, 0.005},
+                                               {{0.004, 0, 0}, 0.005},
+                                               {{0.014, 0, 0}, 0.005},
+                                               {{0.020, 0, 0}, 0.005}};
+  using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
+  EXPECT_EQ(overlappingTracks(spheres, 0.7), (Pairs{{0, 1}, {2, 3}}));
+  EXPECT_EQ(overlappingTracks(spheres, 0.5), (Pairs{{0, 1}}));
+}
+
 }  // namespace
 }  // namespace fvp

@@ -125,7 +125,7 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
   // second alone, and every view costs its distance (as seconds) plus 1.
   fvp::WholeViewInputs whole;
   const Eigen::Vector3d hidden = region().center + Eigen::Vector3d(0.02, 0, 0.01);
-  whole.tracks = {{{region().center, 0.006}, 1.0, 3}, {{hidden, 0.005}, 0.3, 1}};
+  whole.tracks = {{{region().center, 0.006}, 1.0, 3}, {{hidden, 0.005}, 0.3, 3}};
   whole.seconds = [&](const fvp::Pose& p) {
     return 1.0 + (p.translation() - current.translation()).norm();
   };

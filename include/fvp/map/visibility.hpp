@@ -12,7 +12,12 @@
 // `exclusion_margin`, so the fruitlet's own voxels never occlude it.
 //
 // P_occ is taken from the voxel's class: free 0, occupied 1 (the ray ends),
-// unknown `unknown_occupancy` (0.5, the uninformed prior of both papers).
+// unknown 1 - exp(-s / unknown_free_path) for a voxel of edge s. Both papers
+// give an unknown voxel the uninformed 0.5, but then visibility depends on
+// the map's resolution: ten 3 mm unknown voxels (3 cm of canopy not yet
+// seen) would hide a fruitlet 1000 to 1, so every view through space not yet
+// observed would look useless. A free path per metre of unknown space (the
+// canopy's mean free path) makes it resolution-free.
 // Templates on the map so that a caller can walk any map with DualMap's
 // walkRay interface.
 
@@ -27,7 +32,9 @@
 namespace fvp {
 
 struct VisibilityOptions {
-  double unknown_occupancy = 0.5;  // P_occ of a voxel never observed
+  /// Mean free path of a ray through unknown space, metres: an unknown
+  /// voxel of edge s lets a ray through with probability exp(-s / path).
+  double unknown_free_path = 0.03;
   int surface_samples = 24;        // points on the silhouette disc
   /// Added to the fruitlet's radius for the sphere whose voxels do not
   /// occlude: its estimated centre and radius are off by a few millimetres.
@@ -43,10 +50,13 @@ struct FruitletSphere {
 
 /// Visibility likelihood of the segment origin -> origin + length * direction
 /// (unit): the product of (1 - P_occ) over the voxels it enters, 0 once it
-/// meets an occupied one.
+/// meets an occupied one. `Map` walks rays as DualMap::walkRay does and has
+/// its config() resolutions.
 template <class Map>
 double rayVisibility(const Map& map, const Eigen::Vector3d& origin,
-                     const Eigen::Vector3d& direction, double length, double unknown_occupancy) {
+                     const Eigen::Vector3d& direction, double length, double unknown_free_path) {
+  const double pass_fine = std::exp(-map.config().fine_resolution / unknown_free_path);
+  const double pass_coarse = std::exp(-map.config().coarse_resolution / unknown_free_path);
   double visible = 1.0;
   map.walkRay(origin, direction, length, [&](const auto& voxel) {
     switch (voxel.state()) {
@@ -54,7 +64,7 @@ double rayVisibility(const Map& map, const Eigen::Vector3d& origin,
         visible = 0;
         return false;
       case VoxelState::Unknown:
-        visible *= 1.0 - unknown_occupancy;
+        visible *= voxel.fine ? pass_fine : pass_coarse;
         return true;
       default:
         return true;
@@ -105,7 +115,7 @@ double visibleFraction(const Map& map, const StereoCamera& camera, const Pose& p
         detail::lineSphereInterval(eye, direction, fruitlet.centre, keep_out);
     const double stop = inside ? std::min(length, inside->first) : length;
     if (stop > 0)
-      sum += rayVisibility(map, eye, direction, stop, options.unknown_occupancy);
+      sum += rayVisibility(map, eye, direction, stop, options.unknown_free_path);
     else
       sum += 1;  // the camera is at the fruitlet: nothing between
   }

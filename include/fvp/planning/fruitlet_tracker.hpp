@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
@@ -25,6 +26,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace fvp {
@@ -51,6 +53,11 @@ struct TrackerOptions {
   double gate = 0.008;
   /// Largest frame offset the registration accepts (pose drift), metres.
   double max_offset = 0.01;
+  /// Two tracks whose centres lie closer than this share of the sum of their
+  /// radii are one fruitlet seen twice (a partial view's centre is biased
+  /// toward its visible side and may miss the gate); real fruitlets do not
+  /// interpenetrate that far.
+  double merge_fraction = 0.7;
   /// Fruitlet radius range: 7-14 mm across.
   double min_radius = 0.0035;
   double max_radius = 0.007;
@@ -83,6 +90,28 @@ inline Eigen::Vector3d frameOffset(const std::vector<Eigen::Vector3d>& tracks,
 
 /// One-to-one association of registered detections with tracks: pairs in
 /// ascending distance, each within `gate`; -1 for a detection left over.
+/// Pairs of tracks to merge, (kept, merged into it) with kept < merged:
+/// centres closer than merge_fraction * (r_a + r_b), nearest pairs first,
+/// each track in one pair at most.
+inline std::vector<std::pair<std::size_t, std::size_t>> overlappingTracks(
+    const std::vector<FruitletSphere>& spheres, double merge_fraction) {
+  std::vector<std::tuple<double, std::size_t, std::size_t>> close;
+  for (std::size_t a = 0; a < spheres.size(); ++a)
+    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
+      const double d = (spheres[a].centre - spheres[b].centre).norm();
+      if (d < merge_fraction * (spheres[a].radius + spheres[b].radius)) close.emplace_back(d, a, b);
+    }
+  std::sort(close.begin(), close.end());
+  std::vector<bool> used(spheres.size(), false);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (const auto& [d, a, b] : close)
+    if (!used[a] && !used[b]) {
+      used[a] = used[b] = true;
+      pairs.emplace_back(a, b);
+    }
+  return pairs;
+}
+
 inline std::vector<int> associateNearest(const std::vector<Eigen::Vector3d>& tracks,
                                          const std::vector<Eigen::Vector3d>& detections,
                                          double gate) {
@@ -115,7 +144,8 @@ class FruitletTracker {
 
   /// Registers and associates the detections of one frame (mask labels with
   /// a centroid; `attention` limits the points as sizing's centroids do) and
-  /// updates the tracks; returns the detections with their track.
+  /// updates the tracks; returns the detections with their track (indices
+  /// valid until the next call, which first merges tracks that overlap).
   std::vector<TrackedDetection> addFrame(const cv::Mat& disparity, const cv::Mat& mask,
                                          const Pose& pose, const StereoCamera& camera,
                                          const std::optional<AttentionRegion>& attention);
@@ -129,9 +159,15 @@ class FruitletTracker {
   const TrackerOptions& options() const { return options_; }
 
  private:
+  void mergeOverlapping();
+
   TrackerOptions options_;
   std::vector<FruitletTrack> tracks_;
 };
+
+/// fruitlets.csv, what the planner believed at the end of a session, one
+/// track a row: fruitlet,x,y,z,radius_m,best_visible,views.
+void writeFruitletsCsv(const std::filesystem::path& file, const std::vector<FruitletTrack>& tracks);
 
 /// The share of the disc that a fruitlet of radius `radius` projects to at
 /// `depth` which a mask of `pixels` pixels covers: 1 for a whole view, less

@@ -10,6 +10,12 @@
 // v_i(c) is visibleFraction (fvp/map/visibility.hpp) of track i, v_i* its
 // best observed share (FruitletTracker), T(c) the time to reach c and
 // capture there (estimatedMoveSeconds plus the capture latency).
+//
+// Sizing also needs each fruitlet in min_views frames (association drops
+// smaller clusters), which a whole view alone does not buy: with 4 frames in
+// 60 s a planner that seeks each fruitlet's whole view from its own side
+// leaves the others in too few frames. So a fruitlet seen in fewer frames
+// adds view_gain * v_i(c) as well.
 
 #include <algorithm>
 #include <fvp/map/visibility.hpp>
@@ -21,27 +27,33 @@ namespace fvp {
 struct WholeViewConfig {
   double lambda = 1.0;            // weight of the attention IG against whole-view gain
   double whole_threshold = 0.9;   // v* from which a fruitlet counts as seen whole
+  int min_views = 3;              // frames sizing's association needs (its min_cluster)
+  double view_gain = 0.5;         // worth of a view of a fruitlet seen in fewer frames
   VisibilityOptions visibility;
 };
 
-/// sum_i max(0, v_i(pose) - v_i*) over `tracks`.
+/// sum_i max(0, v_i(pose) - v_i*) + view_gain * sum_{views_i < min_views} v_i(pose).
 template <class Map>
 double wholeViewGain(const Map& map, const StereoCamera& camera, const Pose& pose,
-                     const std::vector<FruitletTrack>& tracks, const VisibilityOptions& options) {
+                     const std::vector<FruitletTrack>& tracks, const WholeViewConfig& config) {
   double gain = 0;
-  for (const FruitletTrack& t : tracks)
-    if (t.best_visible < 1)
-      gain += std::max(0.0, visibleFraction(map, camera, pose, t.sphere, options) - t.best_visible);
+  for (const FruitletTrack& t : tracks) {
+    const bool needs_views = t.views < config.min_views;
+    if (t.best_visible >= 1 && !needs_views) continue;
+    const double v = visibleFraction(map, camera, pose, t.sphere, config.visibility);
+    gain += std::max(0.0, v - t.best_visible) + (needs_views ? config.view_gain * v : 0.0);
+  }
   return gain;
 }
 
-/// The centres of the tracks not yet seen whole: where the planner samples
-/// views beside the ROI frontiers.
+/// The centres of the tracks not yet seen whole or in min_views frames:
+/// where the planner samples views beside the ROI frontiers.
 inline std::vector<Eigen::Vector3d> unfinishedFruitlets(const std::vector<FruitletTrack>& tracks,
-                                                        double whole_threshold) {
+                                                        const WholeViewConfig& config) {
   std::vector<Eigen::Vector3d> centres;
   for (const FruitletTrack& t : tracks)
-    if (t.best_visible < whole_threshold) centres.push_back(t.sphere.centre);
+    if (t.best_visible < config.whole_threshold || t.views < config.min_views)
+      centres.push_back(t.sphere.centre);
   return centres;
 }
 
