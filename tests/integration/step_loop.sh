@@ -7,16 +7,17 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 scene=$WORK/scene.yaml
 "$TOOLS/fvp-sim-scene" --topology central-leader --foliage low --seed 4 -o "$scene" 2>/dev/null
 common=(--compute-time fixed --budget 120 --workspace "$SOURCE/data/robots/workspace.bt")
-"$TOOLS/fvp-run" --scene "$scene" --planner fvp --seed 7 --scale 0.5 "${common[@]}" \
-  -o "$WORK/run" --quiet 2> "$WORK/run.log" || { cat "$WORK/run.log" >&2; fail "fvp-run"; }
-/usr/bin/python3 "$SOURCE/scripts/step-driver.py" "$scene" "$WORK/step" --steps 5 --seed 7 --scale 0.5 \
-  --tools "$TOOLS" -- "${common[@]}" > "$WORK/driver.log" 2>&1 \
-  || { cat "$WORK/driver.log" >&2; fail "step-driver"; }
-
-# The same poses, frame for frame (fvp-run's are the in-memory ones it wrote).
-/usr/bin/python3 - "$WORK/run" "$WORK/step" <<'PY' || fail "fvp-step and fvp-run took different poses"
+# PLANNER RUN STEP: fvp-run into RUN and the driven fvp-step loop into STEP take
+# the same poses, frame for frame (fvp-run's are the in-memory ones it wrote).
+same_poses() {
+  "$TOOLS/fvp-run" --scene "$scene" --planner "$1" --seed 7 --scale 0.5 "${common[@]}" \
+    -o "$2" --quiet 2> "$2.log" || { cat "$2.log" >&2; fail "fvp-run --planner $1"; }
+  /usr/bin/python3 "$SOURCE/scripts/step-driver.py" "$scene" "$3" --steps 5 --seed 7 --scale 0.5 \
+    --tools "$TOOLS" -- "${common[@]}" --planner "$1" > "$3.driver.log" 2>&1 \
+    || { cat "$3.driver.log" >&2; fail "step-driver --planner $1"; }
+  /usr/bin/python3 - "$2" "$3" "$1" <<'PY' || fail "$1: fvp-step and fvp-run took different poses"
 import os, sys, yaml
-run, step = sys.argv[1:]
+run, step, planner = sys.argv[1:]
 frames = sorted(os.listdir(os.path.join(step, "poses")))
 assert len(frames) >= 6, f"only {len(frames)} frames"
 for name in frames:
@@ -24,8 +25,12 @@ for name in frames:
     for part in ("translation", "quaternion"):
         for k in a[part]:
             assert abs(a[part][k] - b[part][k]) < 1e-6, (name, part, k, a[part][k], b[part][k])
-print(f"step_loop: {len(frames)} frames, the same poses as fvp-run")
+print(f"step_loop {planner}: {len(frames)} frames, the same poses as fvp-run")
 PY
+}
+same_poses fvp "$WORK/run" "$WORK/step"
+# The whole-view planner also carries its fruitlet tracks from call to call.
+same_poses fvp-whole "$WORK/run-whole" "$WORK/step-whole"
 
 state() { (cd "$1/fvp-step" && find . -type f -exec sha1sum {} + | sort); }
 expect_refused() {  # FOLDER WHAT PATTERN: exit 1, one line naming the file, state unchanged

@@ -20,8 +20,9 @@
 // Output folder: a capture folder (camera_info/, images/left/, disparities/,
 // masks/, poses/; images/right/ too with write_right_images), attention.yaml,
 // the map files of fvp/map/map_files.hpp (coarse.bt, coarse.ot, fine.ot,
-// roi.ply, map.yaml), run.csv (run_log.hpp), planner.yaml (the variant used)
-// and session.yaml (the settings and summary).
+// roi.ply, map.yaml), run.csv (run_log.hpp), planner.yaml (the variant used),
+// session.yaml (the settings and summary) and, for the whole-view planner,
+// fruitlets.csv (its fruitlet tracks at the end, fruitlet_tracker.hpp).
 
 #include <cstdint>
 #include <filesystem>
