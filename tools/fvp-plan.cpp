@@ -52,7 +52,10 @@ int main(int argc, char** argv) {
         .option("poses", "", "also write the ranked poses as a pose list YAML")
         .option("seed", "0", "sampling seed")
         .option("threads", "0", "IG threads (0 = all cores)")
-        .option("top", "0", "write only the best N (0 = all)");
+        .option("top", "0", "write only the best N (0 = all)")
+        .option("fruitlets", "",
+                "fruitlets.csv of a session (fvp-whole: the fruitlets to score against; every "
+                "view then costs 1 s, as fvp-plan knows no joints)");
     args.parse(argc, argv);
     for (const char* required : {"attention", "pose", "out"})
       if (!args.has(required) || args.get(required).empty())
@@ -79,10 +82,13 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d side = args.has("side") && !args.get("side").empty()
                                      ? parseVector(args.get("side"), "side")
                                      : fvp::robotSideOf(attention, current);
+    fvp::WholeViewInputs whole;
+    if (args.has("fruitlets") && !args.get("fruitlets").empty())
+      whole.tracks = fvp::readFruitletsCsv(args.get("fruitlets"));
     fvp::ViewpointPlanner planner(config, attention, side, static_cast<std::uint64_t>(seed));
-    const fvp::ProposalRound round =
-        planner.propose(map, camera, current, workspace ? &*workspace : nullptr,
-                        static_cast<unsigned>(std::max(0L, args.integer("threads", 0, 1024))));
+    const fvp::ProposalRound round = planner.propose(
+        map, camera, current, workspace ? &*workspace : nullptr,
+        static_cast<unsigned>(std::max(0L, args.integer("threads", 0, 1024))), false, whole);
     std::vector<fvp::Candidate> ranked = fvp::rankCandidates(round.candidates);
     if (top > 0 && ranked.size() > static_cast<std::size_t>(top)) ranked.resize(top);
     fvp::writeViewpointsCsv(args.get("out"), ranked);

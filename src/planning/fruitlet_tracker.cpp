@@ -3,6 +3,7 @@
 #include <fvp/io/csv.hpp>
 #include <fvp/perception/centroids.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
+#include <limits>
 #include <map>
 
 namespace fvp {
@@ -110,8 +111,27 @@ void FruitletTracker::observe(std::size_t index, double visible) {
   tracks_[index].best_visible = std::max(tracks_[index].best_visible, visible);
 }
 
+namespace {
+const std::vector<std::string> kFruitletColumns = {"fruitlet", "x",           "y",    "z",
+                                                   "radius_m", "best_visible", "views"};
+}  // namespace
+
+std::vector<FruitletTrack> readFruitletsCsv(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::read(file, kFruitletColumns);
+  std::vector<FruitletTrack> tracks;
+  for (std::size_t r = 0; r < table.size(); ++r) {
+    FruitletTrack t;
+    t.sphere.centre = {table.number(r, "x"), table.number(r, "y"), table.number(r, "z")};
+    t.sphere.radius = table.number(r, "radius_m", Range::positive(1));
+    t.best_visible = table.number(r, "best_visible", Range::closed(0, 1));
+    t.views = table.integer(r, "views", 1, std::numeric_limits<int>::max());
+    tracks.push_back(t);
+  }
+  return tracks;
+}
+
 void writeFruitletsCsv(const std::filesystem::path& file, const std::vector<FruitletTrack>& tracks) {
-  CsvTable table({"fruitlet", "x", "y", "z", "radius_m", "best_visible", "views"});
+  CsvTable table(kFruitletColumns);
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     const FruitletTrack& t = tracks[i];
     const Eigen::Vector3d& c = t.sphere.centre;

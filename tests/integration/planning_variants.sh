@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# fvp-run for all eight Table I variants on every topology x foliage scene
-# (72 runs), at a 12 s budget with a 1 s capture latency, half image scale and
+# fvp-run for all eight Table I variants and fvp-whole on every topology x
+# foliage scene (81 runs), at a 12 s budget with a 1 s capture latency, half image scale and
 # --compute-time fixed so that CI stays short; then fvp-plan on the map one of them wrote.
 source "$(dirname "${BASH_SOURCE[0]}")/common.bash" "$@"
 
@@ -13,7 +13,7 @@ set +e
 "$TOOLS/fvp-plan" --help >/dev/null || fail "fvp-plan --help"
 set -e
 
-variants=(fvp nag-fvp sm-fvp-lr sm-fvp-hr rvp-lr rvp-hr rs eds)
+variants=(fvp nag-fvp sm-fvp-lr sm-fvp-hr rvp-lr rvp-hr rs eds fvp-whole)
 topologies=(spindle central-leader bi-axis)
 foliages=(low medium high)
 i=0
@@ -48,4 +48,11 @@ head -n 1 "$WORK/viewpoints.csv" | grep -q '^rank,x,y,z,qw,qx,qy,qz,target_x,tar
   || fail "viewpoints.csv header"
 rows=$(($(wc -l < "$WORK/viewpoints.csv") - 1))
 [ "$rows" -ge 1 ] && [ "$rows" -le 20 ] || fail "viewpoints.csv has $rows rows"
+# The whole-view planner ranks against the fruitlets its session tracked.
+whole=$WORK/run-fvp-whole-spindle-low
+[ "$(wc -l < "$whole/fruitlets.csv")" -ge 2 ] || fail "fvp-whole: no fruitlet tracked"
+"$TOOLS/fvp-plan" "$whole" --planner fvp-whole --fruitlets "$whole/fruitlets.csv" \
+  --attention "$whole/attention.yaml" --pose "$whole/poses/000000.yaml" --camera "$whole" \
+  -o "$WORK/whole.csv" 2>/dev/null || fail "fvp-plan --planner fvp-whole --fruitlets"
+[ "$(wc -l < "$WORK/whole.csv")" -ge 2 ] || fail "fvp-plan fvp-whole: no viewpoint"
 echo "planning_variants: ok"

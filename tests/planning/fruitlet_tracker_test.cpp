@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <fvp/core/error.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
 #include <opencv2/core.hpp>
 
@@ -96,6 +99,33 @@ TEST(FruitletTracker, AHalfHiddenMaskCoversHalfItsDisc) {
   const double depth = 0.4;
   EXPECT_NEAR(maskCoverage(pixels, depth, 0.005, camera()), 0.5, 0.03);
   EXPECT_EQ(maskCoverage(0, depth, 0.005, camera()), 0.0);
+}
+
+TEST(FruitletTracker, FruitletsCsvReadsBackAndRefusesBadRows) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fvp_fruitlets_csv";
+  std::filesystem::create_directories(dir);
+  const std::vector<FruitletTrack> tracks = {{{{0.1, -0.2, 1.3}, 0.0052}, 0.93, 4},
+                                             {{{0.0, 0.1, 0.9}, 0.004}, 0.0, 1}};
+  writeFruitletsCsv(dir / "fruitlets.csv", tracks);
+  const std::vector<FruitletTrack> back = readFruitletsCsv(dir / "fruitlets.csv");
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back[i].sphere.centre, tracks[i].sphere.centre);
+    EXPECT_EQ(back[i].sphere.radius, tracks[i].sphere.radius);
+    EXPECT_EQ(back[i].best_visible, tracks[i].best_visible);
+    EXPECT_EQ(back[i].views, tracks[i].views);
+  }
+  for (const char* bad : {"0,0,0,1,0.005,1.5,2", "0,0,0,1,-0.005,0.5,2", "0,nan,0,1,0.005,0.5,2",
+                          "0,0,0,1,0.005,0.5,0"}) {
+    std::ofstream(dir / "bad.csv") << "fruitlet,x,y,z,radius_m,best_visible,views\n" << bad << "\n";
+    try {
+      readFruitletsCsv(dir / "bad.csv");
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.csv"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FruitletAssociation, OffsetIsTheMedianAndIgnoresAnOutlier) {

@@ -168,6 +168,10 @@ class FruitletTracker {
 /// fruitlets.csv, what the planner believed at the end of a session, one
 /// track a row: fruitlet,x,y,z,radius_m,best_visible,views.
 void writeFruitletsCsv(const std::filesystem::path& file, const std::vector<FruitletTrack>& tracks);
+/// Reads it back (fvp-plan --fruitlets); fvp::Error naming the file, row and
+/// column on a missing column, a non-finite number, a radius <= 0, a
+/// best_visible outside [0, 1] or fewer than 1 view.
+std::vector<FruitletTrack> readFruitletsCsv(const std::filesystem::path& file);
 
 /// The share of the disc that a fruitlet of radius `radius` projects to at
 /// `depth` which a mask of `pixels` pixels covers: 1 for a whole view, less
