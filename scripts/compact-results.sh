@@ -18,7 +18,7 @@ count=0
 while read -r metrics; do
   trial=$(dirname "$metrics")
   mkdir -p "$dst/$trial"
-  for f in metrics.json sizes.csv ground_truth.yaml session.yaml fruitlets.csv; do
+  for f in metrics.json sizes.csv ground_truth.yaml session.yaml fruitlets.csv run.csv attention.yaml; do
     [ -f "$src/$trial/$f" ] && cp "$src/$trial/$f" "$dst/$trial/"
   done
   # The joint-limits file as installed, without the machine's prefix.

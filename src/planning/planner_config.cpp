@@ -79,6 +79,12 @@ void readGain(const YAML::Node& node, GainConfig& g, const std::filesystem::path
 void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesystem::path& what) {
   if (!node) return;
   read(node, "lambda", w.lambda, Range::closed(0, 1e6), what);
+  if (node["exploration"]) {
+    const std::string e = required<std::string>(node, "exploration", what);
+    if (e != "attention" && e != "unknown")
+      throw Error(what, "'exploration' must be attention or unknown");
+    w.unknown_exploration = e == "unknown";
+  }
   read(node, "whole_threshold", w.whole_threshold, Range::closed(0, 1), what);
   read(node, "unknown_free_path", w.visibility.unknown_free_path, Range::positive(1e6), what);
   read(node, "min_views", w.min_views, Range::closed(0, 1000), what);
@@ -234,6 +240,8 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
     const WholeViewConfig& w = c.whole_view;
     out << YAML::Key << "whole_view" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "lambda" << YAML::Value << w.lambda;
+    out << YAML::Key << "exploration" << YAML::Value
+        << (w.unknown_exploration ? "unknown" : "attention");
     out << YAML::Key << "whole_threshold" << YAML::Value << w.whole_threshold;
     out << YAML::Key << "unknown_free_path" << YAML::Value << w.visibility.unknown_free_path;
     out << YAML::Key << "min_views" << YAML::Value << w.min_views;

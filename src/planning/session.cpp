@@ -71,23 +71,23 @@ SgbmOptions sessionSgbm(const SessionConfig& config) {
 }  // namespace
 
 StopReason parseStopReason(const std::string& name, const std::filesystem::path& file) {
-  for (const StopReason r : {StopReason::kNone, StopReason::kBudget, StopReason::kExhausted,
-                             StopReason::kConverged, StopReason::kUnreachable})
+  for (const StopReason r : {StopReason::None, StopReason::Budget, StopReason::Exhausted,
+                             StopReason::Converged, StopReason::Unreachable})
     if (name == toString(r)) return r;
   throw Error(file, "unknown stop reason '" + name + "'");
 }
 
 const char* toString(StopReason reason) {
   switch (reason) {
-    case StopReason::kNone:
+    case StopReason::None:
       return "";
-    case StopReason::kBudget:
+    case StopReason::Budget:
       return "budget";
-    case StopReason::kExhausted:
+    case StopReason::Exhausted:
       return "exhausted";
-    case StopReason::kConverged:
+    case StopReason::Converged:
       return "converged";
-    case StopReason::kUnreachable:
+    case StopReason::Unreachable:
       return "unreachable";
   }
   return "";
@@ -211,7 +211,7 @@ std::optional<Move> SessionState::tryRound(StepRecord& record, int idle_rounds, 
   ++record.rounds;
   record.sampling_s += budget.charge(Phase::Sampling, round.sampling_seconds);
   if (round.exhausted) {
-    result.stop_reason = StopReason::kExhausted;
+    result.stop_reason = StopReason::Exhausted;
     return std::nullopt;
   }
   if (!round.candidates.empty()) record.gain_s += budget.charge(Phase::Gain, round.gain_seconds);
@@ -248,19 +248,19 @@ std::optional<Move> SessionState::tryRound(StepRecord& record, int idle_rounds, 
 }
 
 std::optional<Move> SessionState::plan() {
-  if (result.stop_reason != StopReason::kNone) return std::nullopt;
+  if (result.stop_reason != StopReason::None) return std::nullopt;
   StepRecord record;
   record.step = static_cast<int>(result.steps.size());
   std::optional<Move> move;
   bool tried_any = false;  // some candidate was above the threshold
-  for (int idle_rounds = 0; !move && result.stop_reason == StopReason::kNone;) {
+  for (int idle_rounds = 0; !move && result.stop_reason == StopReason::None;) {
     if (budget.spent()) {
-      result.stop_reason = StopReason::kBudget;
+      result.stop_reason = StopReason::Budget;
     } else if (!(move = tryRound(record, idle_rounds, tried_any)) &&
-               result.stop_reason == StopReason::kNone && ++idle_rounds >= kGiveUpAfterRounds) {
+               result.stop_reason == StopReason::None && ++idle_rounds >= kGiveUpAfterRounds) {
       // Nothing worth a move (every utility at or below the threshold), or
       // nothing the robot could reach.
-      result.stop_reason = tried_any ? StopReason::kUnreachable : StopReason::kConverged;
+      result.stop_reason = tried_any ? StopReason::Unreachable : StopReason::Converged;
     }
   }
   result.candidates += record.candidates;
@@ -275,7 +275,7 @@ std::optional<Move> SessionState::plan() {
   const double move_cost =
       move->trajectory.duration() + config.capture_latency_s + last_map_update_s;
   if (budget.used() + move_cost > budget.total()) {
-    result.stop_reason = StopReason::kBudget;
+    result.stop_reason = StopReason::Budget;
     record.pose = move->candidate.pose;  // chosen, not visited
     finishStep(record);
     return std::nullopt;
@@ -333,7 +333,7 @@ void Session::integrate(const Move& move, double trajectory_s, CameraFrame frame
 RunResult Session::finish() {
   SessionState& s = *state_;
   RunResult& r = s.result;
-  if (r.stop_reason == StopReason::kNone) r.stop_reason = StopReason::kBudget;
+  if (r.stop_reason == StopReason::None) r.stop_reason = StopReason::Budget;
   r.budget_used_s = s.budget.used();
   if (s.map) {
     r.final_unknown_m3 = s.map->unknownVolumeInAttention();

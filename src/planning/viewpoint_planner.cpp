@@ -94,7 +94,10 @@ void ViewpointPlanner::score(const DualMap& map, const StereoCamera& camera, con
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];
     c.gain = gains[i];
-    c.ig = config_.gain_kind == GainKind::Unknown ? c.gain.unknown : c.gain.attention;
+    const bool unknown = config_.gain_kind == GainKind::Unknown ||
+                         (config_.gain_kind == GainKind::WholeView &&
+                          config_.whole_view.unknown_exploration);
+    c.ig = unknown ? c.gain.unknown : c.gain.attention;
     setUtility(c, current.translation(), config_.alpha);
   }
   if (config_.gain_kind == GainKind::WholeView) scoreWholeView(map, camera, whole, candidates);

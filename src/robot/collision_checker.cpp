@@ -10,11 +10,11 @@ namespace {
 
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const CollisionShape& shape) {
   switch (shape.type) {
-    case CollisionShape::Type::kBox:
+    case CollisionShape::Type::Box:
       return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-    case CollisionShape::Type::kCylinder:
+    case CollisionShape::Type::Cylinder:
       return std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
-    case CollisionShape::Type::kSphere:
+    case CollisionShape::Type::Sphere:
       return std::make_shared<fcl::Sphered>(shape.size.x());
   }
   throw Error("unknown collision shape type");

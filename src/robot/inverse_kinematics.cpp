@@ -93,7 +93,7 @@ IkResult InverseKinematics::solve(const Pose& camera, const JointVector& current
   const std::vector<JointVector> solutions = solveAll(camera, current, options);
   result.solutions = static_cast<int>(solutions.size());
   if (solutions.empty()) {
-    result.status = IkResult::Status::kUnreachable;
+    result.status = IkResult::Status::Unreachable;
     result.reason = "camera pose is out of reach (no IK solution within joint limits)";
     return result;
   }
@@ -103,11 +103,11 @@ IkResult InverseKinematics::solve(const Pose& camera, const JointVector& current
       ++result.rejected_in_collision;
       continue;
     }
-    result.status = IkResult::Status::kOk;
+    result.status = IkResult::Status::Ok;
     result.joints = q;
     return result;
   }
-  result.status = IkResult::Status::kInCollision;
+  result.status = IkResult::Status::InCollision;
   result.reason = "every one of the " + std::to_string(solutions.size()) +
                   " IK solutions for the camera pose is in collision";
   return result;

@@ -112,17 +112,17 @@ PlanResult failure(PlanStatus status, const std::string& reason, Clock::time_poi
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk:
+    case PlanStatus::Ok:
       return "ok";
-    case PlanStatus::kStartInvalid:
+    case PlanStatus::StartInvalid:
       return "start invalid";
-    case PlanStatus::kGoalInvalid:
+    case PlanStatus::GoalInvalid:
       return "goal outside joint limits";
-    case PlanStatus::kGoalUnreachable:
+    case PlanStatus::GoalUnreachable:
       return "goal unreachable";
-    case PlanStatus::kGoalInCollision:
+    case PlanStatus::GoalInCollision:
       return "goal in collision";
-    case PlanStatus::kNoPath:
+    case PlanStatus::NoPath:
       return "no path within the time limit";
   }
   return "unknown";
@@ -198,17 +198,17 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
   const auto began = Clock::now();
   const RobotModel& model = checker_.model();
   if (!model.withinLimits(start))
-    return failure(PlanStatus::kStartInvalid,
+    return failure(PlanStatus::StartInvalid,
                    "start " + describe(start) + " is outside the joint limits", began);
   if (const auto contact = checker_.firstContact(start))
-    return failure(PlanStatus::kStartInvalid,
+    return failure(PlanStatus::StartInvalid,
                    "start is in collision (" + contact->first + " with " + contact->second + ")",
                    began);
   if (!model.withinLimits(goal))
-    return failure(PlanStatus::kGoalInvalid,
+    return failure(PlanStatus::GoalInvalid,
                    "goal " + describe(goal) + " is outside the joint limits", began);
   if (const auto contact = checker_.firstContact(goal))
-    return failure(PlanStatus::kGoalInCollision,
+    return failure(PlanStatus::GoalInCollision,
                    "goal is in collision (" + contact->first + " with " + contact->second + ")",
                    began);
 
@@ -248,7 +248,7 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.haveExactSolutionPath()) {
       std::ostringstream reason;
       reason << options.planner << " found no path within " << options.time_limit << " s";
-      return failure(PlanStatus::kNoPath, reason.str(), began);
+      return failure(PlanStatus::NoPath, reason.str(), began);
     }
     for (const ob::State* state : setup.getSolutionPath().getStates())
       waypoints.push_back(toJoints(state));
@@ -259,10 +259,10 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
     // OMPL checks motions at the same resolution but Euclidean; recheck
     // per joint so the executed straight segments are known to be free.
     if (!pathValid(waypoints, options.check_resolution))
-      return failure(PlanStatus::kNoPath, "the planned path failed the collision re-check", began);
+      return failure(PlanStatus::NoPath, "the planned path failed the collision re-check", began);
   }
   PlanResult result;
-  result.status = PlanStatus::kOk;
+  result.status = PlanStatus::Ok;
   result.goal = goal;
   result.trajectory =
       Trajectory::fromPath(waypoints, model.velocityLimits(), model.accelerationLimits());
@@ -275,8 +275,8 @@ PlanResult MotionPlanner::planToPose(const JointVector& start, const Pose& camer
   const auto began = Clock::now();
   const IkResult ik = ik_.solve(camera_goal, start, &checker_, options.ik);
   if (!ik.ok())
-    return failure(ik.status == IkResult::Status::kUnreachable ? PlanStatus::kGoalUnreachable
-                                                               : PlanStatus::kGoalInCollision,
+    return failure(ik.status == IkResult::Status::Unreachable ? PlanStatus::GoalUnreachable
+                                                               : PlanStatus::GoalInCollision,
                    ik.reason, began);
   PlanResult result = plan(start, ik.joints, options);
   result.planning_seconds = secondsSince(began);

@@ -34,19 +34,19 @@ CollisionShape toShape(const urdf::Collision& collision, const std::string& link
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(*geometry);
-      shape.type = CollisionShape::Type::kBox;
+      shape.type = CollisionShape::Type::Box;
       shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(*geometry);
-      shape.type = CollisionShape::Type::kCylinder;
+      shape.type = CollisionShape::Type::Cylinder;
       shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
       break;
     }
     case urdf::Geometry::SPHERE: {
       const auto& sphere = static_cast<const urdf::Sphere&>(*geometry);
-      shape.type = CollisionShape::Type::kSphere;
+      shape.type = CollisionShape::Type::Sphere;
       shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
       break;
     }

@@ -125,12 +125,12 @@ double distanceToShape(const Eigen::Vector3d& point, const CollisionShape& shape
                        const Pose& link) {
   const Eigen::Vector3d p = (link * shape.origin).inverse() * point;
   switch (shape.type) {
-    case CollisionShape::Type::kBox:
+    case CollisionShape::Type::Box:
       return (p.cwiseAbs() - 0.5 * shape.size).cwiseMax(0.0).norm();
-    case CollisionShape::Type::kCylinder:
+    case CollisionShape::Type::Cylinder:
       return std::hypot(std::max(std::hypot(p.x(), p.y()) - shape.size.x(), 0.0),
                         std::max(std::abs(p.z()) - 0.5 * shape.size.y(), 0.0));
-    case CollisionShape::Type::kSphere:
+    case CollisionShape::Type::Sphere:
       return std::max(p.norm() - shape.size.x(), 0.0);
   }
   return INFINITY;

@@ -178,14 +178,14 @@ TEST(InverseKinematics, UnreachableAndCollidingGoalsFailWithAReason) {
   const JointVector current = JointVector::Zero();
   const Pose far = lookAt(Eigen::Vector3d(3.0, 2.0, 1.0), Eigen::Vector3d(4.0, 2.0, 1.0));
   const IkResult unreachable = ik.solve(far, current, &checker);
-  EXPECT_EQ(unreachable.status, IkResult::Status::kUnreachable);
+  EXPECT_EQ(unreachable.status, IkResult::Status::Unreachable);
   EXPECT_FALSE(unreachable.reason.empty());
   // A camera 5 cm above the floor, over the slider rail (whose top is at
   // 8 cm), looking down: reachable, but the camera body is then in the rail.
   const Pose floor = lookAt(Eigen::Vector3d(0.3, 0.0, 0.05), Eigen::Vector3d(0.3, 0.0, -1.0),
                             Eigen::Vector3d::UnitX());
   const IkResult colliding = ik.solve(floor, current, &checker);
-  EXPECT_EQ(colliding.status, IkResult::Status::kInCollision);
+  EXPECT_EQ(colliding.status, IkResult::Status::InCollision);
   EXPECT_GT(colliding.rejected_in_collision, 0);
   EXPECT_FALSE(colliding.reason.empty());
 }

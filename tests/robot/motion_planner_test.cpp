@@ -104,34 +104,34 @@ TEST_F(MotionPlannerTest, FailuresComeBackAsStatusesWithReasons) {
   // A pose 3 m away: no IK solution.
   const PlanResult far =
       planner.planToPose(start, lookAt(Eigen::Vector3d(3, 3, 1), Eigen::Vector3d(4, 3, 1)));
-  EXPECT_EQ(far.status, PlanStatus::kGoalUnreachable);
+  EXPECT_EQ(far.status, PlanStatus::GoalUnreachable);
   EXPECT_FALSE(far.reason.empty());
   EXPECT_TRUE(far.trajectory.empty());
   // A joint goal inside the pillar.
   const PlanResult into = planner.plan(start, ready(0.0));
-  EXPECT_EQ(into.status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(into.status, PlanStatus::GoalInCollision);
   EXPECT_NE(into.reason.find("environment"), std::string::npos) << into.reason;
   // A camera pose inside the pillar: every IK solution collides.
   const Pose inside = test::robot().cameraPose(ready(0.0));
   const PlanResult pose_into = planner.planToPose(start, inside);
-  EXPECT_EQ(pose_into.status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(pose_into.status, PlanStatus::GoalInCollision);
   // Start in collision, or outside the limits.
-  EXPECT_EQ(planner.plan(ready(0.0), start).status, PlanStatus::kStartInvalid);
+  EXPECT_EQ(planner.plan(ready(0.0), start).status, PlanStatus::StartInvalid);
   JointVector beyond = start;
   beyond[0] = 0.7;
-  EXPECT_EQ(planner.plan(beyond, start).status, PlanStatus::kStartInvalid);
-  EXPECT_EQ(planner.plan(start, beyond).status, PlanStatus::kGoalInvalid);
+  EXPECT_EQ(planner.plan(beyond, start).status, PlanStatus::StartInvalid);
+  EXPECT_EQ(planner.plan(start, beyond).status, PlanStatus::GoalInvalid);
   // No time to search.
   PlanOptions hurry;
   hurry.time_limit = 1e-9;
   const PlanResult rushed = planner.plan(start, ready(kPi / 2), hurry);
-  EXPECT_EQ(rushed.status, PlanStatus::kNoPath);
+  EXPECT_EQ(rushed.status, PlanStatus::NoPath);
   EXPECT_NE(rushed.reason.find("RRTConnect"), std::string::npos);
   // Unknown planner names are bad input, not a status.
   PlanOptions unknown;
   unknown.planner = "NoSuchPlanner";
   EXPECT_THROW(planner.plan(start, ready(kPi / 2), unknown), Error);
-  EXPECT_STREQ(toString(PlanStatus::kNoPath), "no path within the time limit");
+  EXPECT_STREQ(toString(PlanStatus::NoPath), "no path within the time limit");
 }
 
 TEST_F(MotionPlannerTest, PlanToPoseEndsAtTheCameraPose) {

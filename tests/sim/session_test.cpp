@@ -100,7 +100,7 @@ void checkBudget(const fvp::RunResult& r, double budget, double latency) {
   }
   EXPECT_NEAR(r.budget_used_s, used, 1e-9);
   EXPECT_LE(r.budget_used_s, budget + largest_step);
-  EXPECT_EQ(r.stop_reason, fvp::StopReason::kBudget);
+  EXPECT_EQ(r.stop_reason, fvp::StopReason::Budget);
   // A step that captured paid for its trajectory and the capture latency.
   for (const fvp::StepRecord& s : r.steps)
     if (s.frame > 0) {

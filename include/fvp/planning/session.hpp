@@ -92,11 +92,11 @@ struct SessionConfig {
 
 /// Why a session ended.
 enum class StopReason {
-  kNone,         // not over
-  kBudget,       // the next move would overrun the budget
-  kExhausted,    // EDS: its sphere is used up
-  kConverged,    // 12 rounds without a candidate above the threshold
-  kUnreachable,  // 12 rounds of candidates, none reachable
+  None,         // not over
+  Budget,       // the next move would overrun the budget
+  Exhausted,    // EDS: its sphere is used up
+  Converged,    // 12 rounds without a candidate above the threshold
+  Unreachable,  // 12 rounds of candidates, none reachable
 };
 /// "", "budget", "exhausted", "converged", "unreachable".
 const char* toString(StopReason reason);
@@ -112,7 +112,7 @@ struct RunResult {
   /// After 4 idle rounds the threshold is dropped for the rest of the session
   /// (setRelaxedUtility): the paper plans until the budget is spent, so a
   /// session does not stop just because no view is worth its travel any more.
-  StopReason stop_reason = StopReason::kNone;
+  StopReason stop_reason = StopReason::None;
   AttentionRegion attention;
   double initial_unknown_m3 = 0;  // unknown volume in the Attention Region before any scan
   double final_unknown_m3 = 0;

@@ -23,13 +23,13 @@ struct IkOptions {
 };
 
 struct IkResult {
-  enum class Status { kOk, kUnreachable, kInCollision };
-  Status status = Status::kUnreachable;
+  enum class Status { Ok, Unreachable, InCollision };
+  Status status = Status::Unreachable;
   std::string reason;  // empty when ok
   JointVector joints = JointVector::Zero();
   int solutions = 0;  // kinematic solutions found within limits
   int rejected_in_collision = 0;
-  bool ok() const { return status == Status::kOk; }
+  bool ok() const { return status == Status::Ok; }
 };
 
 class InverseKinematics {

@@ -21,7 +21,7 @@ struct PlanOptions {
   /// OMPL geometric planner: RRTConnect, RRT, RRTstar, PRM, KPIECE1, BKPIECE1,
   /// LBKPIECE1, EST, SBL (the anytime ones, RRTstar and PRM, use the whole time limit).
   std::string planner = "RRTConnect";
-  /// Seconds of search before giving up (kNoPath).
+  /// Seconds of search before giving up (NoPath).
   double time_limit = 1.0;
   /// Largest joint step (rad, or m for the slider) between checked states.
   double check_resolution = 0.01;
@@ -35,22 +35,22 @@ struct PlanOptions {
 };
 
 enum class PlanStatus {
-  kOk,
-  kStartInvalid,     // start outside the joint limits or in collision
-  kGoalInvalid,      // joint goal outside the limits
-  kGoalUnreachable,  // no IK solution for the pose
-  kGoalInCollision,  // joint goal, or every IK solution, in collision
-  kNoPath,           // no path within the time limit
+  Ok,
+  StartInvalid,     // start outside the joint limits or in collision
+  GoalInvalid,      // joint goal outside the limits
+  GoalUnreachable,  // no IK solution for the pose
+  GoalInCollision,  // joint goal, or every IK solution, in collision
+  NoPath,           // no path within the time limit
 };
 const char* toString(PlanStatus status);
 
 struct PlanResult {
-  PlanStatus status = PlanStatus::kNoPath;
+  PlanStatus status = PlanStatus::NoPath;
   std::string reason;     // one line, empty when ok
   Trajectory trajectory;  // empty unless ok
   JointVector goal = JointVector::Zero();
   double planning_seconds = 0.0;  // wall time spent, IK included
-  bool ok() const { return status == PlanStatus::kOk; }
+  bool ok() const { return status == PlanStatus::Ok; }
   /// Execution time of the trajectory, seconds (0 unless ok).
   double duration() const { return trajectory.duration(); }
 };

@@ -27,8 +27,8 @@ struct RobotJoint {
 
 /// A collision primitive in its link's frame.
 struct CollisionShape {
-  enum class Type { kBox, kCylinder, kSphere };
-  Type type = Type::kBox;
+  enum class Type { Box, Cylinder, Sphere };
+  Type type = Type::Box;
   /// Box: edge lengths x, y, z. Cylinder: radius, length (along its z), 0.
   /// Sphere: radius, 0, 0.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
