@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.554317504200526
-wall_s: 14.308508345
+budget_used_s: 99.502540041200547
+wall_s: 9.3331431630000008
 stop_reason: exhausted
 initial_unknown_m3: 0.000905283
 final_unknown_m3: 0.00034951500000000006

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.580436064114707
-wall_s: 8.7731316679999996
+budget_used_s: 99.500465340114715
+wall_s: 7.3141382989999997
 stop_reason: exhausted
 initial_unknown_m3: 0.00090493200000000011
 final_unknown_m3: 0.00015363

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.611721846005651
-wall_s: 16.852794701000001
+budget_used_s: 99.531880316005655
+wall_s: 9.9675527979999998
 stop_reason: exhausted
 initial_unknown_m3: 0.00090466199999999998
 final_unknown_m3: 7.0173000000000007e-05

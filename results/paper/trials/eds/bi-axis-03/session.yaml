@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.587956992038386
-wall_s: 13.250605293
+budget_used_s: 99.530940848038412
+wall_s: 8.7413228200000006
 stop_reason: exhausted
 initial_unknown_m3: 0.00090406800000000006
 final_unknown_m3: 0.00036671400000000003

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.584363442426181
-wall_s: 51.438816582000001
+budget_used_s: 99.520289007426157
+wall_s: 9.1645401040000003
 stop_reason: exhausted
 initial_unknown_m3: 0.00090452700000000013
 final_unknown_m3: 0.00019888199999999997

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.590631046052792
-wall_s: 16.48320992
+budget_used_s: 99.509837130052773
+wall_s: 9.1281659360000003
 stop_reason: exhausted
 initial_unknown_m3: 0.000904257
 final_unknown_m3: 8.9747999999999995e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.560073214337905
-wall_s: 17.560668694
+budget_used_s: 99.458596235337964
+wall_s: 10.234648269999999
 stop_reason: exhausted
 initial_unknown_m3: 0.00090339299999999995
 final_unknown_m3: 8.2998000000000007e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.599157181621578
-wall_s: 8.698240406
+budget_used_s: 99.499475915621574
+wall_s: 9.6182382989999997
 stop_reason: exhausted
 initial_unknown_m3: 0.00090533700000000009
 final_unknown_m3: 6.5853000000000008e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.598981022922004
-wall_s: 21.521579751000001
+budget_used_s: 99.474672138922003
+wall_s: 16.966277206000001
 stop_reason: exhausted
 initial_unknown_m3: 0.00090506700000000018
 final_unknown_m3: 8.9396999999999998e-05

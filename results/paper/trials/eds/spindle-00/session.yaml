@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.554832225428811
-wall_s: 67.698541320000004
+budget_used_s: 99.478657179428808
+wall_s: 9.970860493
 stop_reason: exhausted
 initial_unknown_m3: 0.00090441899999999995
 final_unknown_m3: 0.00015033600000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.637097914397756
-wall_s: 33.682833965999997
+budget_used_s: 99.525728834397768
+wall_s: 8.7235565650000009
 stop_reason: exhausted
 initial_unknown_m3: 0.00090485100000000014
 final_unknown_m3: 9.3690000000000006e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.646986765388306
-wall_s: 9.9381653619999994
+budget_used_s: 99.533562035388286
+wall_s: 9.5319606790000009
 stop_reason: exhausted
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 0.00013653900000000003

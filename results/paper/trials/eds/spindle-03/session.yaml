@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.57811689915583
-wall_s: 15.746481376
+budget_used_s: 99.510061434155844
+wall_s: 9.3014778459999992
 stop_reason: exhausted
 initial_unknown_m3: 0.00090549900000000004
 final_unknown_m3: 0.00010081800000000001

@@ -44,8 +44,8 @@ joint_limits:
 views: 7
 candidates: 21
 attempts: 6
-budget_used_s: 99.625919811349192
-wall_s: 22.085967889999999
+budget_used_s: 99.506655988349152
+wall_s: 10.613547218000001
 stop_reason: exhausted
 initial_unknown_m3: 0.00090417600000000002
 final_unknown_m3: 0.00014885100000000003

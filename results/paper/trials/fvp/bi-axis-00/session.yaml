@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2303
-attempts: 18
-budget_used_s: 229.99560849998147
-wall_s: 145.310277004
+views: 19
+candidates: 2431
+attempts: 19
+budget_used_s: 232.90983505384617
+wall_s: 26.146428516
 stop_reason: budget
 initial_unknown_m3: 0.000905283
-final_unknown_m3: 0.00019828800000000002
+final_unknown_m3: 0.00018765000000000003

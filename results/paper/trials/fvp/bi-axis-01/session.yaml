@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2429
 attempts: 19
-budget_used_s: 238.30755579087267
-wall_s: 50.965603119000001
+budget_used_s: 230.18918336087276
+wall_s: 21.373629536999999
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
 final_unknown_m3: 0.00027558900000000007

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2429
-attempts: 19
-budget_used_s: 234.53280144956921
-wall_s: 69.988089274000004
+views: 20
+candidates: 2556
+attempts: 20
+budget_used_s: 238.74815034170047
+wall_s: 25.644474709000001
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 0.00034500600000000002
+final_unknown_m3: 0.00034489800000000006

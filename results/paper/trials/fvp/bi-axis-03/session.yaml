@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2430
 attempts: 19
-budget_used_s: 238.95448440322667
-wall_s: 34.931052772999998
+budget_used_s: 231.16564586422669
+wall_s: 26.095571983999999
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
 final_unknown_m3: 0.00019488600000000002

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2430
-attempts: 19
-budget_used_s: 233.49518905049732
-wall_s: 35.372956258000002
+views: 20
+candidates: 2558
+attempts: 20
+budget_used_s: 236.05531523073967
+wall_s: 24.948393492000001
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
-final_unknown_m3: 0.00022558500000000004
+final_unknown_m3: 0.000222885

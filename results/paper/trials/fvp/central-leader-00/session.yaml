@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2382
-attempts: 18
-budget_used_s: 227.30919712462156
-wall_s: 187.78997594800001
+views: 19
+candidates: 2510
+attempts: 19
+budget_used_s: 230.37355942595661
+wall_s: 20.235462078000001
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00022736700000000002
+final_unknown_m3: 0.00022488300000000005

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 3210
-attempts: 18
-budget_used_s: 231.1089042477019
-wall_s: 164.401869938
+views: 19
+candidates: 3338
+attempts: 19
+budget_used_s: 233.86545908601576
+wall_s: 27.170515869999999
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 4.1499000000000004e-05
+final_unknown_m3: 3.8448000000000002e-05

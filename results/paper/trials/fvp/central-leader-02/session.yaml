@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2424
-attempts: 19
-budget_used_s: 235.33836275192579
-wall_s: 45.859436850999998
+views: 20
+candidates: 2552
+attempts: 20
+budget_used_s: 239.72729017881096
+wall_s: 23.440355894
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
-final_unknown_m3: 0.00030855599999999998
+final_unknown_m3: 0.00030833999999999999

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2429
-attempts: 19
-budget_used_s: 231.37050162725853
-wall_s: 43.950964814999999
+views: 20
+candidates: 2557
+attempts: 20
+budget_used_s: 235.65998985723871
+wall_s: 23.461890433000001
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
-final_unknown_m3: 0.00023625
+final_unknown_m3: 0.00023311800000000004

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 3387
 attempts: 19
-budget_used_s: 239.38721616866854
-wall_s: 80.110822767000002
+budget_used_s: 226.63496388766856
+wall_s: 26.368047252
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
 final_unknown_m3: 0.00018684000000000002

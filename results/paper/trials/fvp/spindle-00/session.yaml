@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2428
-attempts: 19
-budget_used_s: 235.98167404937553
-wall_s: 159.31397362499999
+views: 20
+candidates: 2555
+attempts: 20
+budget_used_s: 237.84628087998917
+wall_s: 18.684272064000002
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00042441300000000006
+final_unknown_m3: 0.00041925600000000007

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2303
-attempts: 18
-budget_used_s: 231.48683275157126
-wall_s: 49.768047920000001
+views: 19
+candidates: 2431
+attempts: 19
+budget_used_s: 236.41041546607701
+wall_s: 21.759208007000002
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 0.000190836
+final_unknown_m3: 0.00017501400000000003

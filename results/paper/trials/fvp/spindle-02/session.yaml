@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2302
-attempts: 18
-budget_used_s: 228.44779599614546
-wall_s: 32.364095081000002
+views: 19
+candidates: 2430
+attempts: 19
+budget_used_s: 232.98438015137322
+wall_s: 24.800444679999998
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.00011696400000000001
+final_unknown_m3: 0.00011464199999999999

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2301
-attempts: 18
-budget_used_s: 229.01309626241024
-wall_s: 49.070253649999998
+views: 19
+candidates: 2429
+attempts: 19
+budget_used_s: 233.98425941943452
+wall_s: 22.401100821
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
-final_unknown_m3: 0.00015838200000000002
+final_unknown_m3: 0.00015033600000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2429
 attempts: 19
-budget_used_s: 236.59976506261543
-wall_s: 33.412464853000003
+budget_used_s: 228.44954442261542
+wall_s: 22.988385699999998
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
 final_unknown_m3: 0.00025622999999999998

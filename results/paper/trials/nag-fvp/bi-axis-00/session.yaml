@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1790
 attempts: 14
-budget_used_s: 238.62805697156114
-wall_s: 119.71168394199999
+budget_used_s: 230.56569833056108
+wall_s: 19.226987472000001
 stop_reason: budget
 initial_unknown_m3: 0.000905283
 final_unknown_m3: 0.00011307600000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1912
-attempts: 15
-budget_used_s: 226.30404086162378
-wall_s: 48.886307590999998
+views: 16
+candidates: 2040
+attempts: 16
+budget_used_s: 232.91451798174941
+wall_s: 17.835494772000001
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 2.5461000000000006e-05
+final_unknown_m3: 2.2950000000000002e-05

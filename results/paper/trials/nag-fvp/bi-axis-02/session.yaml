@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1918
-attempts: 15
-budget_used_s: 224.42402160355104
-wall_s: 66.744958775000001
+views: 16
+candidates: 2046
+attempts: 16
+budget_used_s: 232.00312520199932
+wall_s: 22.163059736000001
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 5.6970000000000007e-06
+final_unknown_m3: 5.6160000000000001e-06

@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1791
 attempts: 14
-budget_used_s: 239.36530094046628
-wall_s: 44.061339353000001
+budget_used_s: 232.27421804146621
+wall_s: 21.337646307
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
 final_unknown_m3: 9.5607000000000008e-05

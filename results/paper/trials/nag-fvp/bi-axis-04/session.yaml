@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1915
-attempts: 15
-budget_used_s: 229.24607751571165
-wall_s: 25.461928555
+views: 16
+candidates: 2042
+attempts: 16
+budget_used_s: 235.03111664396991
+wall_s: 20.556284332000001
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
-final_unknown_m3: 7.7409000000000017e-05
+final_unknown_m3: 7.3790999999999999e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2022
 attempts: 16
-budget_used_s: 238.8871549081212
-wall_s: 311.55682884599997
+budget_used_s: 227.76939721312112
+wall_s: 17.75240471
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
 final_unknown_m3: 8.3240999999999998e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1917
-attempts: 15
-budget_used_s: 234.3032960276287
-wall_s: 319.02090251700002
+views: 16
+candidates: 2044
+attempts: 16
+budget_used_s: 237.67684448701215
+wall_s: 20.722255100000002
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 1.0017000000000001e-05
+final_unknown_m3: 9.9089999999999995e-06

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2044
 attempts: 16
-budget_used_s: 233.86552722333198
-wall_s: 41.960213989000003
+budget_used_s: 224.94738586633193
+wall_s: 19.897148510000001
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
 final_unknown_m3: 4.0905000000000002e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2048
-attempts: 16
-budget_used_s: 227.57213040865747
-wall_s: 30.149181594000002
+views: 17
+candidates: 2176
+attempts: 17
+budget_used_s: 234.01568322831267
+wall_s: 20.930350253
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
-final_unknown_m3: 1.4823e-05
+final_unknown_m3: 1.3013999999999999e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2047
 attempts: 17
-budget_used_s: 235.64654502581698
-wall_s: 67.014486849999997
+budget_used_s: 226.80638717281695
+wall_s: 23.41559925
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
 final_unknown_m3: 1.9575000000000005e-05

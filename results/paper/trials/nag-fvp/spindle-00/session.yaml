@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1916
-attempts: 15
-budget_used_s: 230.62626388136746
-wall_s: 144.490561703
+views: 16
+candidates: 2044
+attempts: 16
+budget_used_s: 233.54428750146195
+wall_s: 16.471106476999999
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 2.1141e-05
+final_unknown_m3: 1.8981e-05

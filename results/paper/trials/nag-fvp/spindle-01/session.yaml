@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1920
-attempts: 15
-budget_used_s: 226.44649834160745
-wall_s: 48.909477488
+views: 16
+candidates: 2048
+attempts: 16
+budget_used_s: 233.10268410483843
+wall_s: 18.471277278999999
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 3.0969000000000001e-05
+final_unknown_m3: 2.2248000000000001e-05

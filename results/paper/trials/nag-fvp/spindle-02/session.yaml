@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1919
-attempts: 15
-budget_used_s: 226.42555980472562
-wall_s: 25.617074394999999
+views: 16
+candidates: 2047
+attempts: 16
+budget_used_s: 233.59860577825603
+wall_s: 20.449818242999999
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 2.0520000000000003e-05
+final_unknown_m3: 1.9737000000000001e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2044
 attempts: 16
-budget_used_s: 238.62465692991003
-wall_s: 40.977031856000004
+budget_used_s: 230.8140239559099
+wall_s: 18.823576404000001
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
 final_unknown_m3: 2.2518000000000004e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1915
-attempts: 16
-budget_used_s: 229.66385427947679
-wall_s: 28.690981825000001
+views: 16
+candidates: 2043
+attempts: 17
+budget_used_s: 235.89992801627622
+wall_s: 22.875854610000001
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 4.6656000000000009e-05
+final_unknown_m3: 4.0635e-05

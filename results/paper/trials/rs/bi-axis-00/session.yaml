@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 256
 attempts: 16
-budget_used_s: 226.58150156345712
-wall_s: 63.931533358999999
+budget_used_s: 226.40178242445705
+wall_s: 18.286371150000001
 stop_reason: budget
 initial_unknown_m3: 0.000905283
 final_unknown_m3: 0.00014769000000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 256
 attempts: 16
-budget_used_s: 233.33189934224475
-wall_s: 30.099530539
+budget_used_s: 233.14973053424467
+wall_s: 14.255267741999999
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
 final_unknown_m3: 8.2431000000000011e-05

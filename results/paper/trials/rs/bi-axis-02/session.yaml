@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 256
 attempts: 16
-budget_used_s: 239.95559579342904
-wall_s: 40.742823899999998
+budget_used_s: 239.72259080642897
+wall_s: 19.028488477
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
 final_unknown_m3: 7.1577000000000009e-05

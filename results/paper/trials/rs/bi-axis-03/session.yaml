@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 254
 attempts: 16
-budget_used_s: 239.73900313040005
-wall_s: 24.120926143999998
+budget_used_s: 239.64398389840014
+wall_s: 20.987725022999999
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
 final_unknown_m3: 0.00018087300000000001

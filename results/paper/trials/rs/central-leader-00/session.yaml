@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 255
 attempts: 16
-budget_used_s: 239.87625267462468
-wall_s: 79.149926244
+budget_used_s: 239.59388634962477
+wall_s: 17.713068759999999
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
 final_unknown_m3: 0.00014931000000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 255
 attempts: 16
-budget_used_s: 239.06745990408248
-wall_s: 36.679572524000001
+budget_used_s: 238.83331908908252
+wall_s: 20.863854483000001
 stop_reason: budget
 initial_unknown_m3: 0.000904257
 final_unknown_m3: 1.5120000000000001e-05

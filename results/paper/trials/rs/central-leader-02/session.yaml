@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 256
 attempts: 16
-budget_used_s: 235.61713059427379
-wall_s: 30.995562312000001
+budget_used_s: 235.44895729027382
+wall_s: 19.405671555000001
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
 final_unknown_m3: 0.000106191

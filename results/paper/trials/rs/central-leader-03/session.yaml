@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 256
 attempts: 16
-budget_used_s: 233.1464085765592
-wall_s: 16.592748587999999
+budget_used_s: 232.96318336655918
+wall_s: 18.436900643000001
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
 final_unknown_m3: 4.1337000000000001e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 240
 attempts: 15
-budget_used_s: 227.17893290939776
-wall_s: 35.385147185999998
+budget_used_s: 226.96477757939778
+wall_s: 29.085048158999999
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
 final_unknown_m3: 2.8701000000000002e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 13
 candidates: 207
 attempts: 14
-budget_used_s: 236.74060983082404
-wall_s: 106.322696771
+budget_used_s: 236.65879402882405
+wall_s: 20.880025665000002
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
 final_unknown_m3: 0.00017909100000000004

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 255
 attempts: 16
-budget_used_s: 233.91606913835287
-wall_s: 35.020790435999999
+budget_used_s: 233.73456777235299
+wall_s: 16.797245308000001
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
 final_unknown_m3: 8.0784000000000018e-05

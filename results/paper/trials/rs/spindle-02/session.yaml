@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 255
 attempts: 16
-budget_used_s: 233.07647951849833
-wall_s: 18.475263757
+budget_used_s: 232.88185980149831
+wall_s: 19.977532652000001
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 0.00010624500000000001

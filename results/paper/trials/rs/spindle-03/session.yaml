@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 240
 attempts: 16
-budget_used_s: 229.70435962956427
-wall_s: 32.069147602999998
+budget_used_s: 230.00283074356432
+wall_s: 19.821107117
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
 final_unknown_m3: 1.9440000000000004e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 240
 attempts: 15
-budget_used_s: 227.46595378858953
-wall_s: 38.209833211000003
+budget_used_s: 227.25534302358957
+wall_s: 17.164949067999999
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
 final_unknown_m3: 4.8087000000000009e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 14
-candidates: 1791
+views: 15
+candidates: 1919
 attempts: 15
-budget_used_s: 230.85404554851925
-wall_s: 187.41518644000001
+budget_used_s: 240.28473025240504
+wall_s: 65.059325588999997
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 0.00013675500000000001
+final_unknown_m3: 0.00013084199999999999

@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 1913
 attempts: 17
-budget_used_s: 241.82412260765616
-wall_s: 81.687303755000002
+budget_used_s: 240.04801969965627
+wall_s: 59.289409800000001
 stop_reason: budget
 initial_unknown_m3: 0.00090490500000000001
 final_unknown_m3: 6.6069000000000007e-05

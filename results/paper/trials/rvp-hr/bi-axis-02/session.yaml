@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 15
 candidates: 1915
-attempts: 16
-budget_used_s: 241.47627146668518
-wall_s: 122.20118952599999
+attempts: 17
+budget_used_s: 239.09757588068518
+wall_s: 63.961353772999999
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
 final_unknown_m3: 9.6389999999999987e-06

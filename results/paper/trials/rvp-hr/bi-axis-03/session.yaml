@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 14
-candidates: 1790
+views: 15
+candidates: 1918
 attempts: 14
-budget_used_s: 229.08687668696342
-wall_s: 76.849469111999994
+budget_used_s: 240.5077812006914
+wall_s: 62.524088059
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 0.00014885100000000003
+final_unknown_m3: 0.000147582

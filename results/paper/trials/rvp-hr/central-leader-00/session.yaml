@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1792
 attempts: 14
-budget_used_s: 238.10054648773905
-wall_s: 347.560130947
+budget_used_s: 227.11286806673894
+wall_s: 56.319688161000002
 stop_reason: budget
 initial_unknown_m3: 0.00090436500000000007
 final_unknown_m3: 0.000153657

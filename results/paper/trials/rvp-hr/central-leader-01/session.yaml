@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1788
 attempts: 14
-budget_used_s: 237.97120245046938
-wall_s: 111.507888507
+budget_used_s: 232.17865585746949
+wall_s: 59.048244275000002
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 3.1616999999999999e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1788
 attempts: 14
-budget_used_s: 235.26671992032647
-wall_s: 133.07683564199999
+budget_used_s: 234.70842368732642
+wall_s: 67.282285858999998
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
 final_unknown_m3: 5.4945000000000003e-05

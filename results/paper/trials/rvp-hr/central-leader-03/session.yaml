@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 1916
 attempts: 15
-budget_used_s: 238.42998329549613
-wall_s: 58.527572046000003
+budget_used_s: 233.48473892549606
+wall_s: 57.652444201999998
 stop_reason: budget
 initial_unknown_m3: 0.00090536399999999997
 final_unknown_m3: 4.9059000000000013e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1792
 attempts: 15
-budget_used_s: 237.58225999693323
-wall_s: 117.74511428300001
+budget_used_s: 236.40864274493327
+wall_s: 92.769429591999994
 stop_reason: budget
 initial_unknown_m3: 0.00090504000000000008
 final_unknown_m3: 4.7870999999999996e-05

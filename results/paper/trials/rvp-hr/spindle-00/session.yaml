@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 15
 candidates: 1916
-attempts: 14
-budget_used_s: 243.25719303760366
-wall_s: 420.20897099199999
+attempts: 15
+budget_used_s: 233.13008206960365
+wall_s: 59.648088127000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
 final_unknown_m3: 4.4820000000000008e-05

@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 14
 candidates: 1791
-attempts: 13
-budget_used_s: 242.33091774545062
-wall_s: 203.99110249700001
+attempts: 14
+budget_used_s: 230.53704335845063
+wall_s: 53.901017441
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
 final_unknown_m3: 9.4716000000000006e-05

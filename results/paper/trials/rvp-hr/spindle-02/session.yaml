@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1788
 attempts: 14
-budget_used_s: 230.48247813450996
-wall_s: 54.683188334
+budget_used_s: 229.85375828650984
+wall_s: 61.140489252999998
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
 final_unknown_m3: 9.6174000000000018e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 14
 candidates: 1789
 attempts: 14
-budget_used_s: 226.02131283991798
-wall_s: 103.666708332
+budget_used_s: 226.75417580791799
+wall_s: 62.875070448000002
 stop_reason: budget
 initial_unknown_m3: 0.00090555300000000013
 final_unknown_m3: 3.8070000000000007e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 13
-candidates: 1661
-attempts: 13
-budget_used_s: 226.72999408211621
-wall_s: 125.228937984
+views: 14
+candidates: 1789
+attempts: 14
+budget_used_s: 237.46935184830537
+wall_s: 58.752586444999999
 stop_reason: budget
 initial_unknown_m3: 0.00090571500000000008
-final_unknown_m3: 5.1705e-05
+final_unknown_m3: 4.9896000000000005e-05

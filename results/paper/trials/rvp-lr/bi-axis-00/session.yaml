@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 1918
 attempts: 15
-budget_used_s: 228.77764178557442
-wall_s: 137.10778110000001
+budget_used_s: 226.82116307957452
+wall_s: 24.808594358000001
 stop_reason: budget
 initial_unknown_m3: 0.00090299999999999994
 final_unknown_m3: 2.9999999999999997e-06

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 20
-budget_used_s: 235.54679086362844
-wall_s: 57.026472738000002
+budget_used_s: 233.10430347662844
+wall_s: 25.638180616
 stop_reason: budget
 initial_unknown_m3: 0.00092400000000000013
 final_unknown_m3: 1.1000000000000001e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2041
 attempts: 16
-budget_used_s: 228.35468962807633
-wall_s: 42.307724129999997
+budget_used_s: 228.88292832507636
+wall_s: 28.345598377999998
 stop_reason: budget
 initial_unknown_m3: 0.00090700000000000004
 final_unknown_m3: 0

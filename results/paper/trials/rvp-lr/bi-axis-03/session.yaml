@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 16
-budget_used_s: 230.150249379401
-wall_s: 31.797526687000001
+budget_used_s: 229.61930627340101
+wall_s: 29.178839245999999
 stop_reason: budget
 initial_unknown_m3: 0.00091
 final_unknown_m3: 4.1000000000000007e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 17
-budget_used_s: 237.63429290534194
-wall_s: 241.16029612299999
+budget_used_s: 234.18174940734198
+wall_s: 25.245198727999998
 stop_reason: budget
 initial_unknown_m3: 0.00090899999999999998
 final_unknown_m3: 9.0000000000000002e-06

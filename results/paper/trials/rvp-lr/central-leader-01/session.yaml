@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 15
-candidates: 1916
+views: 16
+candidates: 2044
 attempts: 16
-budget_used_s: 223.11931639063553
-wall_s: 46.623035829000003
+budget_used_s: 240.12621508298923
+wall_s: 28.523850624000001
 stop_reason: budget
 initial_unknown_m3: 0.0009050000000000001
 final_unknown_m3: 0

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2043
 attempts: 16
-budget_used_s: 228.45157544093314
-wall_s: 50.474986479000002
+budget_used_s: 226.81310295493313
+wall_s: 23.320780984999999
 stop_reason: budget
 initial_unknown_m3: 0.00091100000000000003
 final_unknown_m3: 4.0000000000000007e-06

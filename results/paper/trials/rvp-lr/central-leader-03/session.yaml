@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 16
-budget_used_s: 234.07484924552696
-wall_s: 20.342174540999999
+budget_used_s: 234.7732655295269
+wall_s: 24.764111368999998
 stop_reason: budget
 initial_unknown_m3: 0.00090299999999999994
 final_unknown_m3: 1.0000000000000002e-06

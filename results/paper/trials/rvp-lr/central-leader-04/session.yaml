@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2044
-attempts: 19
-budget_used_s: 239.45606307825418
-wall_s: 64.200726774000003
+views: 15
+candidates: 1916
+attempts: 18
+budget_used_s: 224.29329179702961
+wall_s: 40.177582039000001
 stop_reason: budget
 initial_unknown_m3: 0.00090299999999999994
 final_unknown_m3: 2.0000000000000003e-06

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2042
 attempts: 16
-budget_used_s: 236.62970698082731
-wall_s: 296.91459762
+budget_used_s: 233.22642557482726
+wall_s: 19.93540359
 stop_reason: budget
 initial_unknown_m3: 0.00089300000000000002
 final_unknown_m3: 0

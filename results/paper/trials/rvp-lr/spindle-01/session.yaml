@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 16
-budget_used_s: 236.23973560059721
-wall_s: 51.133505704999997
+budget_used_s: 234.32541958259714
+wall_s: 24.596949431999999
 stop_reason: budget
 initial_unknown_m3: 0.00089500000000000007
 final_unknown_m3: 0

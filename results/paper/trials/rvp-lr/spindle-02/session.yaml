@@ -44,8 +44,8 @@ joint_limits:
 views: 15
 candidates: 1916
 attempts: 15
-budget_used_s: 227.3999213026932
-wall_s: 24.089777732999998
+budget_used_s: 226.75524085169323
+wall_s: 24.952701466000001
 stop_reason: budget
 initial_unknown_m3: 0.00090600000000000001
 final_unknown_m3: 0

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2044
 attempts: 16
-budget_used_s: 232.39203366015354
-wall_s: 47.554855553000003
+budget_used_s: 231.70907798615349
+wall_s: 27.553450656999999
 stop_reason: budget
 initial_unknown_m3: 0.00089600000000000009
 final_unknown_m3: 0

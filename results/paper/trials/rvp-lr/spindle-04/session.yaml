@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2044
 attempts: 16
-budget_used_s: 234.64477759327428
-wall_s: 62.107318759999998
+budget_used_s: 232.9344351032743
+wall_s: 24.842142128999999
 stop_reason: budget
 initial_unknown_m3: 0.0009050000000000001
 final_unknown_m3: 5.9999999999999993e-06

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2046
 attempts: 16
-budget_used_s: 239.44407193130291
-wall_s: 340.79525720200002
+budget_used_s: 229.31057052330291
+wall_s: 62.425494245000003
 stop_reason: budget
 initial_unknown_m3: 0.000905283
 final_unknown_m3: 0.00019542600000000001

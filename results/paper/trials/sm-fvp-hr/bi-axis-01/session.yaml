@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 17
 candidates: 2174
-attempts: 16
-budget_used_s: 242.04229914925099
-wall_s: 114.26255348700001
+attempts: 17
+budget_used_s: 232.27289212325107
+wall_s: 50.145303927
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
 final_unknown_m3: 0.00028182599999999999

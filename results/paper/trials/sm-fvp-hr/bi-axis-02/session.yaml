@@ -44,8 +44,8 @@ joint_limits:
 views: 17
 candidates: 2172
 attempts: 17
-budget_used_s: 230.83928656389492
-wall_s: 83.789977041
+budget_used_s: 231.61808272089496
+wall_s: 55.571914151999998
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
 final_unknown_m3: 0.00031986900000000002

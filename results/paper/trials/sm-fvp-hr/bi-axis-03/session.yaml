@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2047
+views: 17
+candidates: 2175
 attempts: 16
-budget_used_s: 229.87590893208881
-wall_s: 72.073245778
+budget_used_s: 240.24461443456249
+wall_s: 62.904306667999997
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
-final_unknown_m3: 0.00038942100000000004
+final_unknown_m3: 0.00038853000000000005

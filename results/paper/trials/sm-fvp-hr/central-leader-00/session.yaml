@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2000
-attempts: 16
-budget_used_s: 228.37900472343134
-wall_s: 442.74300530400001
+views: 17
+candidates: 2128
+attempts: 17
+budget_used_s: 230.25576093706613
+wall_s: 49.993492080999999
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00054386099999999998
+final_unknown_m3: 0.00051678

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2171
+views: 17
+candidates: 2555
 attempts: 16
-budget_used_s: 234.01553878097843
-wall_s: 103.70266929
+budget_used_s: 241.6857350951924
+wall_s: 64.693741731000003
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 0.00011215800000000001
+final_unknown_m3: 0.000109134

@@ -44,8 +44,8 @@ joint_limits:
 views: 17
 candidates: 2170
 attempts: 17
-budget_used_s: 232.19132277243773
-wall_s: 108.903759423
+budget_used_s: 226.84872575643774
+wall_s: 46.608999527000002
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
 final_unknown_m3: 0.00036455400000000001

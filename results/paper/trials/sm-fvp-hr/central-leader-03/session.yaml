@@ -44,8 +44,8 @@ joint_limits:
 views: 18
 candidates: 2302
 attempts: 18
-budget_used_s: 233.70622763821063
-wall_s: 39.330064735000001
+budget_used_s: 235.55161829021051
+wall_s: 47.628203882000001
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
 final_unknown_m3: 0.00025331399999999998

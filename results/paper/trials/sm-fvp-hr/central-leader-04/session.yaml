@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2299
-attempts: 16
-budget_used_s: 232.49208575270418
-wall_s: 134.74506978599999
+views: 17
+candidates: 2427
+attempts: 17
+budget_used_s: 238.66045985336714
+wall_s: 75.914348114999996
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 0.000183924
+final_unknown_m3: 0.00018214199999999999

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2044
-attempts: 16
-budget_used_s: 229.05908325854816
-wall_s: 591.76461824199998
+views: 17
+candidates: 2172
+attempts: 17
+budget_used_s: 228.92028153995446
+wall_s: 41.494707468000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00033485400000000004
+final_unknown_m3: 0.00033234300000000003

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2047
-attempts: 16
-budget_used_s: 227.86932222636807
-wall_s: 107.139731551
+views: 17
+candidates: 2175
+attempts: 17
+budget_used_s: 235.33170524924458
+wall_s: 52.910248684999999
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 0.00025123499999999999
+final_unknown_m3: 0.000248805

@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 17
 candidates: 2175
-attempts: 16
-budget_used_s: 241.13519764691102
-wall_s: 59.473576684000001
+attempts: 17
+budget_used_s: 237.78670716491104
+wall_s: 60.754381033999998
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
 final_unknown_m3: 0.00014310000000000001

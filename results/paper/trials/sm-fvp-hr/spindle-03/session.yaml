@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 17
 candidates: 2174
-attempts: 16
-budget_used_s: 242.85124330443335
-wall_s: 100.892729325
+attempts: 17
+budget_used_s: 232.32060268843347
+wall_s: 50.693355480000001
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
 final_unknown_m3: 0.00015657300000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 17
 candidates: 2174
 attempts: 17
-budget_used_s: 236.22268599988234
-wall_s: 99.263887658000002
+budget_used_s: 232.53384303988241
+wall_s: 56.322914984000001
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
 final_unknown_m3: 0.00039511800000000008

@@ -44,8 +44,8 @@ joint_limits:
 views: 18
 candidates: 1654
 attempts: 18
-budget_used_s: 239.08572880912371
-wall_s: 142.88159811599999
+budget_used_s: 238.18996203312369
+wall_s: 26.922553622999999
 stop_reason: budget
 initial_unknown_m3: 0.00090200000000000002
 final_unknown_m3: 1.1000000000000001e-05

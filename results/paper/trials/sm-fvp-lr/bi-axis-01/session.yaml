@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2550
 attempts: 19
-budget_used_s: 238.60010473814907
-wall_s: 57.651622119999999
+budget_used_s: 237.01630952714919
+wall_s: 30.775969280000002
 stop_reason: budget
 initial_unknown_m3: 0.00092400000000000013
 final_unknown_m3: 9.2e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2072
 attempts: 19
-budget_used_s: 236.59359255724598
-wall_s: 64.085894718000006
+budget_used_s: 236.58054794224603
+wall_s: 29.296207699
 stop_reason: budget
 initial_unknown_m3: 0.00090400000000000007
 final_unknown_m3: 8.6000000000000003e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 18
 candidates: 2030
 attempts: 18
-budget_used_s: 230.57263514542871
-wall_s: 39.267554740999998
+budget_used_s: 229.82458212942873
+wall_s: 28.714485731
 stop_reason: budget
 initial_unknown_m3: 0.00091300000000000007
 final_unknown_m3: 0.00019100000000000003

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2096
 attempts: 19
-budget_used_s: 238.02734535550641
-wall_s: 28.813005056000002
+budget_used_s: 236.58723343950638
+wall_s: 26.821312672000001
 stop_reason: budget
 initial_unknown_m3: 0.00089800000000000004
 final_unknown_m3: 0.00021499999999999999

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2096
 attempts: 16
-budget_used_s: 239.77347887109204
-wall_s: 310.83211572800002
+budget_used_s: 235.10953436009211
+wall_s: 22.680362573
 stop_reason: budget
 initial_unknown_m3: 0.00090899999999999998
 final_unknown_m3: 1.0000000000000001e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 16
 candidates: 2214
 attempts: 16
-budget_used_s: 227.68186684309708
-wall_s: 371.817447238
+budget_used_s: 225.43493772109707
+wall_s: 26.757927042999999
 stop_reason: budget
 initial_unknown_m3: 0.00090600000000000001
 final_unknown_m3: 5.9999999999999993e-06

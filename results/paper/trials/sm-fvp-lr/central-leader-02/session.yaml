@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2434
-attempts: 18
-budget_used_s: 225.49303924242884
-wall_s: 54.271991976000002
+views: 19
+candidates: 2506
+attempts: 19
+budget_used_s: 239.34503533104731
+wall_s: 23.890295042000002
 stop_reason: budget
 initial_unknown_m3: 0.00091
-final_unknown_m3: 2.9e-05
+final_unknown_m3: 1.4000000000000001e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2704
 attempts: 19
-budget_used_s: 233.23687535257017
-wall_s: 23.349792180000001
+budget_used_s: 234.03515981357026
+wall_s: 29.706057884
 stop_reason: budget
 initial_unknown_m3: 0.00090299999999999994
 final_unknown_m3: 0.00013200000000000001

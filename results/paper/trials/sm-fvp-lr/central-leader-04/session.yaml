@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 3315
 attempts: 19
-budget_used_s: 236.47958758989927
-wall_s: 75.581695022999995
+budget_used_s: 233.20146647189932
+wall_s: 32.139619400000001
 stop_reason: budget
 initial_unknown_m3: 0.00090299999999999994
 final_unknown_m3: 7.0000000000000007e-05

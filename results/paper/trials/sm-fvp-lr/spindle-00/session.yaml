@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2445
 attempts: 19
-budget_used_s: 239.33890349802158
-wall_s: 274.15127347700002
+budget_used_s: 235.04705931802147
+wall_s: 21.676149713000001
 stop_reason: budget
 initial_unknown_m3: 0.00089300000000000002
 final_unknown_m3: 6.8000000000000013e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 2558
-attempts: 18
-budget_used_s: 240.34234534545709
-wall_s: 53.588348342000003
+candidates: 2686
+attempts: 19
+budget_used_s: 239.71630261045709
+wall_s: 28.963553045000001
 stop_reason: budget
 initial_unknown_m3: 0.00089600000000000009
 final_unknown_m3: 6.2000000000000003e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 1536
 attempts: 19
-budget_used_s: 234.53163783755795
-wall_s: 26.66285104
+budget_used_s: 233.13970154855795
+wall_s: 24.928782132999999
 stop_reason: budget
 initial_unknown_m3: 0.00090600000000000001
 final_unknown_m3: 0.00010300000000000001

@@ -43,9 +43,9 @@ joint_limits:
       max_acceleration: 0.25
 views: 17
 candidates: 2303
-attempts: 16
-budget_used_s: 240.27388881690581
-wall_s: 30.211887148999999
+attempts: 17
+budget_used_s: 239.85916742190588
+wall_s: 27.231943982000001
 stop_reason: budget
 initial_unknown_m3: 0.00089500000000000007
 final_unknown_m3: 0

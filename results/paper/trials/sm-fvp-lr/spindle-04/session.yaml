@@ -44,8 +44,8 @@ joint_limits:
 views: 19
 candidates: 2453
 attempts: 19
-budget_used_s: 238.00112530920083
-wall_s: 27.980507751000001
+budget_used_s: 238.19963618620091
+wall_s: 31.627126476000001
 stop_reason: budget
 initial_unknown_m3: 0.00089999999999999998
 final_unknown_m3: 0.00011700000000000001

@@ -1,0 +1,2 @@
+budget_s: 120
+views: 9

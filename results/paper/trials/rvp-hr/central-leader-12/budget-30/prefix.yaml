@@ -1,0 +1,2 @@
+budget_s: 30
+views: 2
