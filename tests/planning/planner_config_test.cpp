@@ -74,6 +74,34 @@ TEST(PlannerConfig, YamlRoundTrip) {
   EXPECT_DOUBLE_EQ(back.sampling.max_distance, c.sampling.max_distance);
 }
 
+TEST(PlannerConfig, WholeViewConfigLoadsAndRoundTrips) {
+  fvp::PlannerConfig c = variant("fvp-whole");
+  EXPECT_EQ(c.gain_kind, fvp::GainKind::WholeView);
+  EXPECT_EQ(c.whole_view.min_views, 3);
+  EXPECT_DOUBLE_EQ(c.whole_view.whole_threshold, 0.9);
+  EXPECT_DOUBLE_EQ(c.whole_view.visibility.max_range, c.gain.max_range);
+  c.whole_view.lambda = 0.25;
+  c.whole_view.unknown_exploration = true;
+  c.whole_view.visibility.unknown_free_path = 0.07;
+  const fvp::PlannerConfig back = fvp::parsePlannerConfig(fvp::plannerConfigToYaml(c), "x");
+  EXPECT_DOUBLE_EQ(back.whole_view.lambda, 0.25);
+  EXPECT_TRUE(back.whole_view.unknown_exploration);
+  EXPECT_DOUBLE_EQ(back.whole_view.visibility.unknown_free_path, 0.07);
+  EXPECT_EQ(back.whole_view.visibility.surface_samples, c.whole_view.visibility.surface_samples);
+  // whole_view keys belong to the whole-view planner, and are checked.
+  EXPECT_THROW(fvp::parsePlannerConfig(
+                   "name: x\nsampler: roi_fibonacci\nwhole_view: {lambda: 1}\n", "x.yaml"),
+               fvp::Error);
+  EXPECT_THROW(fvp::parsePlannerConfig("name: x\nsampler: roi_fibonacci\ninformation_gain: "
+                                       "whole_view\nwhole_view: {exploration: sideways}\n",
+                                       "x.yaml"),
+               fvp::Error);
+  EXPECT_THROW(fvp::parsePlannerConfig("name: x\nsampler: roi_fibonacci\ninformation_gain: "
+                                       "whole_view\nwhole_view: {whole_threshold: 1.5}\n",
+                                       "x.yaml"),
+               fvp::Error);
+}
+
 TEST(PlannerConfig, DefaultsFillMissingKeys) {
   const fvp::PlannerConfig c =
       fvp::parsePlannerConfig("name: tiny\nsampler: roi_fibonacci\n", "tiny.yaml");
