@@ -54,7 +54,8 @@ std::vector<TrackedDetection> FruitletTracker::addFrame(
   const std::map<int, MaskSize> sizes = maskSizes(labels);
   const Pose world_to_camera = pose.inverse();
   std::vector<TrackedDetection> detections;
-  for (const DetectionCentroid& c : detectionCentroids(disparity, labels, pose, camera, attention)) {
+  for (const DetectionCentroid& c :
+       detectionCentroids(disparity, labels, pose, camera, attention)) {
     const double depth = (world_to_camera * c.position).z();
     const MaskSize& size = sizes.at(c.detection);
     detections.push_back(
@@ -112,8 +113,8 @@ void FruitletTracker::observe(std::size_t index, double visible) {
 }
 
 namespace {
-const std::vector<std::string> kFruitletColumns = {"fruitlet", "x",           "y",    "z",
-                                                   "radius_m", "best_visible", "views"};
+const std::vector<std::string> kFruitletColumns = {"fruitlet",     "x",    "y", "z", "radius_m",
+                                                   "best_visible", "views"};
 }  // namespace
 
 std::vector<FruitletTrack> readFruitletsCsv(const std::filesystem::path& file) {
@@ -130,7 +131,8 @@ std::vector<FruitletTrack> readFruitletsCsv(const std::filesystem::path& file) {
   return tracks;
 }
 
-void writeFruitletsCsv(const std::filesystem::path& file, const std::vector<FruitletTrack>& tracks) {
+void writeFruitletsCsv(const std::filesystem::path& file,
+                       const std::vector<FruitletTrack>& tracks) {
   CsvTable table(kFruitletColumns);
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     const FruitletTrack& t = tracks[i];

@@ -171,14 +171,15 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
 
 void SessionState::trackFruitlets(const CameraFrame& frame) {
   const VisibilityOptions& visibility = config.planner.whole_view.visibility;
-  for (const TrackedDetection& d : tracker.addFrame(frame.disparity, frame.mask, frame.pose,
-                                                    config.camera, result.attention)) {
+  for (const TrackedDetection& d :
+       tracker.addFrame(frame.disparity, frame.mask, frame.pose, config.camera, result.attention)) {
     const std::size_t i = static_cast<std::size_t>(d.track);
     const FruitletSphere& sphere = tracker.tracks()[i].sphere;
     // The mask tells what the camera saw of it, the map what stood in front
     // (a first partial view sets the radius itself, so its mask looks whole).
-    tracker.observe(i, std::min(maskCoverage(d.pixels, d.depth, sphere.radius, config.camera),
-                                visibleFraction(*map, config.camera, frame.pose, sphere, visibility)));
+    tracker.observe(i,
+                    std::min(maskCoverage(d.pixels, d.depth, sphere.radius, config.camera),
+                             visibleFraction(*map, config.camera, frame.pose, sphere, visibility)));
   }
 }
 

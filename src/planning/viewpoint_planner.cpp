@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fvp/core/error.hpp>
 #include <fvp/io/csv.hpp>
 #include <fvp/map/frontiers.hpp>
@@ -6,7 +7,6 @@
 #include <fvp/planning/utility_heap.hpp>
 #include <fvp/planning/viewpoint_planner.hpp>
 #include <fvp/robot/workspace_tree.hpp>
-#include <cmath>
 #include <limits>
 
 namespace fvp {
@@ -94,9 +94,9 @@ void ViewpointPlanner::score(const DualMap& map, const StereoCamera& camera, con
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];
     c.gain = gains[i];
-    const bool unknown = config_.gain_kind == GainKind::Unknown ||
-                         (config_.gain_kind == GainKind::WholeView &&
-                          config_.whole_view.unknown_exploration);
+    const bool unknown =
+        config_.gain_kind == GainKind::Unknown ||
+        (config_.gain_kind == GainKind::WholeView && config_.whole_view.unknown_exploration);
     c.ig = unknown ? c.gain.unknown : c.gain.attention;
     setUtility(c, current.translation(), config_.alpha);
   }

@@ -276,7 +276,7 @@ PlanResult MotionPlanner::planToPose(const JointVector& start, const Pose& camer
   const IkResult ik = ik_.solve(camera_goal, start, &checker_, options.ik);
   if (!ik.ok())
     return failure(ik.status == IkResult::Status::Unreachable ? PlanStatus::GoalUnreachable
-                                                               : PlanStatus::GoalInCollision,
+                                                              : PlanStatus::GoalInCollision,
                    ik.reason, began);
   PlanResult result = plan(start, ik.joints, options);
   result.planning_seconds = secondsSince(began);

@@ -47,9 +47,8 @@ Rendered render(const std::vector<FruitletSphere>& spheres, const Pose& pose) {
   return out;
 }
 
-const std::vector<FruitletSphere> kCluster = {{{0.00, 0.0, 1.00}, 0.005},
-                                              {{0.02, 0.0, 1.00}, 0.006},
-                                              {{0.00, 0.0, 1.02}, 0.0045}};
+const std::vector<FruitletSphere> kCluster = {
+    {{0.00, 0.0, 1.00}, 0.005}, {{0.02, 0.0, 1.00}, 0.006}, {{0.00, 0.0, 1.02}, 0.0045}};
 
 TEST(FruitletTracker, FindsEachFruitletWithItsCentreAndRadius) {
   FruitletTracker tracker;
@@ -150,10 +149,8 @@ TEST(FruitletAssociation, OneToOneNearestWithinTheGate) {
 TEST(FruitletAssociation, OverlappingTracksMergeNearestFirst) {
   // 0 and 1 interpenetrate (4 mm apart, radii 5 mm), 1 and 2 touch (10 mm,
   // radii 5 mm) and are two fruitlets; 3 overlaps 2 less than 0 and 1 do.
-  const std::vector<FruitletSphere> spheres = {{{0, 0, 0}, 0.005},
-                                               {{0.004, 0, 0}, 0.005},
-                                               {{0.014, 0, 0}, 0.005},
-                                               {{0.020, 0, 0}, 0.005}};
+  const std::vector<FruitletSphere> spheres = {
+      {{0, 0, 0}, 0.005}, {{0.004, 0, 0}, 0.005}, {{0.014, 0, 0}, 0.005}, {{0.020, 0, 0}, 0.005}};
   using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
   EXPECT_EQ(overlappingTracks(spheres, 0.7), (Pairs{{0, 1}, {2, 3}}));
   EXPECT_EQ(overlappingTracks(spheres, 0.5), (Pairs{{0, 1}}));

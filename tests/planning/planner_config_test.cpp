@@ -89,8 +89,8 @@ TEST(PlannerConfig, WholeViewConfigLoadsAndRoundTrips) {
   EXPECT_DOUBLE_EQ(back.whole_view.visibility.unknown_free_path, 0.07);
   EXPECT_EQ(back.whole_view.visibility.surface_samples, c.whole_view.visibility.surface_samples);
   // whole_view keys belong to the whole-view planner, and are checked.
-  EXPECT_THROW(fvp::parsePlannerConfig(
-                   "name: x\nsampler: roi_fibonacci\nwhole_view: {lambda: 1}\n", "x.yaml"),
+  EXPECT_THROW(fvp::parsePlannerConfig("name: x\nsampler: roi_fibonacci\nwhole_view: {lambda: 1}\n",
+                                       "x.yaml"),
                fvp::Error);
   EXPECT_THROW(fvp::parsePlannerConfig("name: x\nsampler: roi_fibonacci\ninformation_gain: "
                                        "whole_view\nwhole_view: {exploration: sideways}\n",

@@ -130,7 +130,8 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
     return 1.0 + (p.translation() - current.translation()).norm();
   };
   fvp::ViewpointPlanner plain(fvpConfig(), region(), side, 7);
-  const std::size_t roi_views = plain.propose(map, smallCamera(), current, nullptr).candidates.size();
+  const std::size_t roi_views =
+      plain.propose(map, smallCamera(), current, nullptr).candidates.size();
   fvp::ViewpointPlanner planner(config, region(), side, 7);
   const fvp::ProposalRound round =
       planner.propose(map, smallCamera(), current, nullptr, 1, false, whole);

@@ -35,7 +35,7 @@ struct VisibilityOptions {
   /// Mean free path of a ray through unknown space, metres: an unknown
   /// voxel of edge s lets a ray through with probability exp(-s / path).
   double unknown_free_path = 0.03;
-  int surface_samples = 24;        // points on the silhouette disc
+  int surface_samples = 24;  // points on the silhouette disc
   /// Added to the fruitlet's radius for the sphere whose voxels do not
   /// occlude: its estimated centre and radius are off by a few millimetres.
   double exclusion_margin = 0.004;
@@ -111,8 +111,7 @@ double visibleFraction(const Map& map, const StereoCamera& camera, const Pose& p
     const double length = ray.norm();
     if (length > options.max_range) continue;
     const Eigen::Vector3d direction = ray / length;
-    const auto inside =
-        detail::lineSphereInterval(eye, direction, fruitlet.centre, keep_out);
+    const auto inside = detail::lineSphereInterval(eye, direction, fruitlet.centre, keep_out);
     const double stop = inside ? std::min(length, inside->first) : length;
     if (stop > 0)
       sum += rayVisibility(map, eye, direction, stop, options.unknown_free_path);

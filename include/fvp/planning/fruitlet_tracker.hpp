@@ -125,8 +125,9 @@ inline std::vector<int> associateNearest(const std::vector<Eigen::Vector3d>& tra
       if (const double dist = (tracks[t] - detections[d]).norm(); dist <= gate)
         pairs.push_back({dist, t, d});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.distance != b.distance ? a.distance < b.distance
-                                    : std::tie(a.track, a.detection) < std::tie(b.track, b.detection);
+    return a.distance != b.distance
+               ? a.distance < b.distance
+               : std::tie(a.track, a.detection) < std::tie(b.track, b.detection);
   });
   std::vector<int> match(detections.size(), -1);
   std::vector<bool> taken(tracks.size(), false);

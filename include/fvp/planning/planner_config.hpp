@@ -56,9 +56,9 @@ struct PlannerConfig {
   MapConfig map;
   SamplingConfig sampling;
   GainConfig gain;
-  double alpha = 0.2;      // utility cost weight, per metre
-  double threshold = 0.0;  // a candidate is tried only when its utility is above this
-  int max_attempts = 16;   // IK + motion-planning attempts per heap before resampling
+  double alpha = 0.2;          // utility cost weight, per metre
+  double threshold = 0.0;      // a candidate is tried only when its utility is above this
+  int max_attempts = 16;       // IK + motion-planning attempts per heap before resampling
   WholeViewConfig whole_view;  // GainKind::WholeView
 
   /// Whether the variant ranks candidates by utility (IG variants).

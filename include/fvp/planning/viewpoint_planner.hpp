@@ -9,12 +9,12 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <fvp/core/attention_region.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/dual_map.hpp>
-#include <functional>
 #include <fvp/planning/candidate.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
 #include <fvp/planning/planner_config.hpp>
@@ -57,8 +57,8 @@ class ViewpointPlanner {
   /// `threads` threads (0 = all cores). `whole` is read by the whole-view
   /// planner only.
   ProposalRound propose(const DualMap& map, const StereoCamera& camera, const Pose& current,
-                        const WorkspaceTree* workspace, unsigned threads = 1,
-                        bool fallback = false, const WholeViewInputs& whole = {});
+                        const WorkspaceTree* workspace, unsigned threads = 1, bool fallback = false,
+                        const WholeViewInputs& whole = {});
 
   /// Tells the planner how a round ended: the executed candidate, or none when
   /// every candidate tried failed (EDS then moves past them all).
@@ -90,8 +90,8 @@ class ViewpointPlanner {
 
   /// fvp-whole: a Fibonacci cap around every fruitlet not yet seen whole.
   void addFruitletViews(const WholeViewInputs& whole, std::vector<Candidate>& candidates);
-  void scoreWholeView(const DualMap& map, const StereoCamera& camera,
-                      const WholeViewInputs& whole, std::vector<Candidate>& candidates) const;
+  void scoreWholeView(const DualMap& map, const StereoCamera& camera, const WholeViewInputs& whole,
+                      std::vector<Candidate>& candidates) const;
 
   /// EDS visits its sphere in the shortest open tour from the first pose it
   /// plans from (fvp/planning/tour.hpp), not in spiral order.

@@ -25,13 +25,13 @@
 namespace fvp {
 
 struct WholeViewConfig {
-  double lambda = 1.0;            // weight of the exploration IG against whole-view gain
+  double lambda = 1.0;  // weight of the exploration IG against whole-view gain
   /// The IG that explores: the attention IG (as FVP), or the unknown-voxel IG
   /// (as NAG-FVP), which leads away from the views already taken.
   bool unknown_exploration = false;
-  double whole_threshold = 0.9;   // v* from which a fruitlet counts as seen whole
-  int min_views = 3;              // frames sizing's association needs (its min_cluster)
-  double view_gain = 0.5;         // worth of a view of a fruitlet seen in fewer frames
+  double whole_threshold = 0.9;  // v* from which a fruitlet counts as seen whole
+  int min_views = 3;             // frames sizing's association needs (its min_cluster)
+  double view_gain = 0.5;        // worth of a view of a fruitlet seen in fewer frames
   VisibilityOptions visibility;
 };
 
