@@ -21,8 +21,10 @@ while read -r metrics; do
   for f in metrics.json sizes.csv ground_truth.yaml session.yaml fruitlets.csv run.csv attention.yaml; do
     [ -f "$src/$trial/$f" ] && cp "$src/$trial/$f" "$dst/$trial/"
   done
-  # The joint-limits file as installed, without the machine's prefix.
-  [ -f "$dst/$trial/session.yaml" ] && sed -i -E 's|file: /.*/share/fvp/|file: share/fvp/|' "$dst/$trial/session.yaml"
+  # The joint-limits file as installed or in the source tree, without the machine's prefix.
+  [ -f "$dst/$trial/session.yaml" ] &&
+    sed -i -E 's|file: /.*/share/fvp/|file: share/fvp/|; s|file: /.*/data/robots/|file: data/robots/|' \
+      "$dst/$trial/session.yaml"
   for prefix in "$src/$trial"/budget-*; do
     [ -d "$prefix" ] || continue
     mkdir -p "$dst/$trial/$(basename "$prefix")"
