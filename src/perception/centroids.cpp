@@ -114,9 +114,10 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
     }
     if (count == 0) continue;
     Eigen::Vector3d mean = sum / count;
-    if (options.surface_to_centre)
-      mean = surfaceToCentre(mean, spread.at(label).radiusPx(), camera);
-    centroids.push_back({label, camera_pose * mean, count});
+    const MaskSpread& mask_spread = spread.at(label);
+    if (options.surface_to_centre) mean = surfaceToCentre(mean, mask_spread.radiusPx(), camera);
+    centroids.push_back(
+        {label, camera_pose * mean, count, mask_spread.pixels, mask_spread.radiusPx()});
   }
   return centroids;
 }

@@ -4,62 +4,19 @@
 #include <fvp/perception/centroids.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
 #include <limits>
-#include <map>
 
 namespace fvp {
-namespace {
-
-cv::Mat wideLabels(const cv::Mat& mask) {
-  if (mask.type() == CV_16UC1) return mask;
-  if (mask.type() != CV_8UC1) throw Error("tracker: mask must be CV_16UC1 or CV_8UC1");
-  cv::Mat wide;
-  mask.convertTo(wide, CV_16U);
-  return wide;
-}
-
-struct MaskSize {
-  int pixels = 0;
-  double radius_px = 0;  // a disc of radius R has mean squared distance R^2/2 from its centre
-};
-
-std::map<int, MaskSize> maskSizes(const cv::Mat& labels) {
-  struct Moments {
-    double n = 0, su = 0, sv = 0, s2 = 0;
-  };
-  std::map<int, Moments> moments;
-  for (int v = 0; v < labels.rows; ++v) {
-    const std::uint16_t* row = labels.ptr<std::uint16_t>(v);
-    for (int u = 0; u < labels.cols; ++u)
-      if (row[u]) {
-        Moments& m = moments[row[u]];
-        m.n += 1, m.su += u, m.sv += v, m.s2 += double(u) * u + double(v) * v;
-      }
-  }
-  std::map<int, MaskSize> sizes;
-  for (const auto& [label, m] : moments) {
-    const double mu = m.su / m.n, mv = m.sv / m.n;
-    sizes[label] = {static_cast<int>(m.n),
-                    std::sqrt(std::max(0.0, 2 * (m.s2 / m.n - mu * mu - mv * mv)))};
-  }
-  return sizes;
-}
-
-}  // namespace
 
 std::vector<TrackedDetection> FruitletTracker::addFrame(
     const cv::Mat& disparity, const cv::Mat& mask, const Pose& pose, const StereoCamera& camera,
     const std::optional<AttentionRegion>& attention) {
   mergeOverlapping();
-  const cv::Mat labels = wideLabels(mask);
-  const std::map<int, MaskSize> sizes = maskSizes(labels);
   const Pose world_to_camera = pose.inverse();
   std::vector<TrackedDetection> detections;
-  for (const DetectionCentroid& c :
-       detectionCentroids(disparity, labels, pose, camera, attention)) {
+  for (const DetectionCentroid& c : detectionCentroids(disparity, mask, pose, camera, attention)) {
     const double depth = (world_to_camera * c.position).z();
-    const MaskSize& size = sizes.at(c.detection);
     detections.push_back(
-        {c.detection, c.position, size.radius_px * depth / camera.fx(), depth, size.pixels, -1});
+        {c.detection, c.position, c.radius_px * depth / camera.fx(), depth, c.pixels, -1});
   }
 
   std::vector<Eigen::Vector3d> centres, positions;

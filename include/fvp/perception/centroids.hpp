@@ -50,6 +50,8 @@ struct DetectionCentroid {
   int detection = 0;                                   // mask label
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame
   int points = 0;                                      // 3D points averaged
+  int pixels = 0;                                      // mask pixels, with or without disparity
+  double radius_px = 0;  // image radius from the mask's spread (see surface_to_centre)
 };
 
 /// One centroid per label of `mask` (CV_16UC1 or CV_8UC1, 0 = background)
