@@ -13,7 +13,8 @@ jobs=${FVP_JOBS:-2}
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(fuzz_camera_info fuzz_pose fuzz_pose_list fuzz_attention fuzz_ground_truth fuzz_scene
-           fuzz_planner_config fuzz_tables fuzz_raster fuzz_octree fuzz_urdf)
+           fuzz_planner_config fuzz_tables fuzz_raster fuzz_octree fuzz_urdf
+           fuzz_joint_limits)
 fi
 
 launcher=()

@@ -1,7 +1,7 @@
 # fvp-whole: beyond the paper (docs/design.md#whole-view-planner). FVP's dual
 # map and Attention-Region discovery; each candidate is scored by the
 # whole-view gain it buys per second of robot time,
-#   U = [sum_i max(0, v_i(c) - v_i*) + lambda * IG_attention(c)] / T(c).
+#   U = [sum_i max(0, v_i(c) - v_i*) + mu * sum_{n_i<3} v_i(c) + lambda * IG(c)] / T(c).
 name: fvp-whole
 description: "Whole-view planner: FVP's dual map and ROI sampling plus views around every fruitlet not yet seen whole, scored by visible-share gain + attention IG per second of robot time"
 sampler: roi_fibonacci
@@ -26,7 +26,8 @@ utility:
 motion:
   max_attempts: 16
 whole_view:
-  lambda: 1.0                 # see docs/design.md#whole-view-planner for the choice
+  lambda: 1.0                 # see docs/design.md#whole-view-planner for the choices
+  exploration: unknown        # IG(c) counts unknown voxels in the whole view, not only the attended ones
   whole_threshold: 0.9        # sizing's whole-view fill gate is 0.9
   unknown_free_path: 0.03     # canopy not yet seen: exp(-s / 0.03 m) through a voxel of edge s
   min_views: 3                # frames sizing's association needs
