@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2556
-attempts: 17
-budget_used_s: 239.63771616945385
-wall_s: 20.149989898000001
+views: 18
+candidates: 2677
+attempts: 18
+budget_used_s: 233.2932194982252
+wall_s: 24.021524876000001
 stop_reason: budget
 initial_unknown_m3: 0.000905283
-final_unknown_m3: 0.00013219200000000002
+final_unknown_m3: 0.00032805000000000003

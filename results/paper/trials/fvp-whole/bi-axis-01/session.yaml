@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2539
-attempts: 19
-budget_used_s: 232.75385945084005
-wall_s: 23.334679566999998
+candidates: 2758
+attempts: 18
+budget_used_s: 228.25395738985941
+wall_s: 22.463426527999999
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 9.1583999999999996e-05
+final_unknown_m3: 0.00013332600000000002

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2342
+views: 18
+candidates: 2614
 attempts: 18
-budget_used_s: 227.12958241909661
-wall_s: 20.896442201999999
+budget_used_s: 233.80604692918297
+wall_s: 20.050926888999999
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 4.6278000000000007e-05
+final_unknown_m3: 0.00016040700000000002

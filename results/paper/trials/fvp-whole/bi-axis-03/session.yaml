@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 3102
-attempts: 18
-budget_used_s: 228.30105213915402
-wall_s: 20.728080209000002
+views: 17
+candidates: 2812
+attempts: 17
+budget_used_s: 232.14396414650423
+wall_s: 23.060611058999999
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
-final_unknown_m3: 0.00026759700000000001
+final_unknown_m3: 0.00034751699999999999

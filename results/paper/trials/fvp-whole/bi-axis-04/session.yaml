@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2580
-attempts: 19
-budget_used_s: 236.55311483287664
-wall_s: 20.258879302
+views: 17
+candidates: 2508
+attempts: 17
+budget_used_s: 234.03559989328627
+wall_s: 20.171260299
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
-final_unknown_m3: 9.1665000000000011e-05
+final_unknown_m3: 7.9568999999999997e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2776
-attempts: 19
-budget_used_s: 231.37456767818273
-wall_s: 18.675970189000001
+views: 18
+candidates: 2749
+attempts: 18
+budget_used_s: 228.40497323952508
+wall_s: 21.520412006000001
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
-final_unknown_m3: 0.000142695
+final_unknown_m3: 0.000107568

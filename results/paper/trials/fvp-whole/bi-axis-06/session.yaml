@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2223
-attempts: 16
-budget_used_s: 229.93728048411376
-wall_s: 22.864805339
+views: 17
+candidates: 2529
+attempts: 17
+budget_used_s: 231.68968235620085
+wall_s: 23.591632898
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
-final_unknown_m3: 1.5039000000000001e-05
+final_unknown_m3: 3.2048999999999998e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2707
-attempts: 19
-budget_used_s: 237.56335693757313
-wall_s: 23.358040845000001
+views: 18
+candidates: 2595
+attempts: 18
+budget_used_s: 230.11136671397736
+wall_s: 23.090869589
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 0.00018856800000000004
+final_unknown_m3: 0.00022850100000000001

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3091
-attempts: 19
-budget_used_s: 237.20823313524892
-wall_s: 24.462155969000001
+views: 18
+candidates: 3046
+attempts: 18
+budget_used_s: 228.69114463287417
+wall_s: 22.050429069
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.000109539
+final_unknown_m3: 6.6879000000000008e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2509
-attempts: 19
-budget_used_s: 236.23492173788094
-wall_s: 23.487633386999999
+views: 18
+candidates: 2531
+attempts: 18
+budget_used_s: 233.29384986546037
+wall_s: 20.909419955000001
 stop_reason: budget
 initial_unknown_m3: 0.00090433799999999997
-final_unknown_m3: 0.000132435
+final_unknown_m3: 6.4044000000000012e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2276
-attempts: 17
-budget_used_s: 226.23355390459642
-wall_s: 17.221154890000001
+views: 18
+candidates: 2390
+attempts: 18
+budget_used_s: 233.48065191685072
+wall_s: 18.077461688
 stop_reason: budget
 initial_unknown_m3: 0.0009042840000000001
-final_unknown_m3: 0.000125172
+final_unknown_m3: 6.7743000000000005e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2500
-attempts: 18
-budget_used_s: 228.33958216008628
-wall_s: 20.028730219
+views: 17
+candidates: 2613
+attempts: 17
+budget_used_s: 232.58719297376521
+wall_s: 18.468533188999999
 stop_reason: budget
 initial_unknown_m3: 0.00090477000000000005
-final_unknown_m3: 7.238700000000001e-05
+final_unknown_m3: 8.2674000000000002e-05

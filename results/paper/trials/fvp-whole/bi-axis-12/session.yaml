@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2218
-attempts: 17
-budget_used_s: 232.30860926147491
-wall_s: 22.024610011
+views: 18
+candidates: 2379
+attempts: 18
+budget_used_s: 235.26217861502138
+wall_s: 19.219772348999999
 stop_reason: budget
 initial_unknown_m3: 0.00090514800000000015
-final_unknown_m3: 5.3081999999999998e-05
+final_unknown_m3: 2.8133999999999999e-05

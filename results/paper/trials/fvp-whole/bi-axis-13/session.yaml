@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2444
-attempts: 18
-budget_used_s: 232.17904472525007
-wall_s: 20.186869972
+views: 17
+candidates: 2373
+attempts: 17
+budget_used_s: 228.50726137621561
+wall_s: 16.431912273999998
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00016470000000000002
+final_unknown_m3: 0.00011261700000000001

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2653
+candidates: 2731
 attempts: 18
-budget_used_s: 232.57387910670818
-wall_s: 22.880238597999998
+budget_used_s: 235.03673391260679
+wall_s: 20.521355972999999
 stop_reason: budget
 initial_unknown_m3: 0.00090431100000000009
-final_unknown_m3: 9.9252000000000004e-05
+final_unknown_m3: 6.9579000000000006e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2810
-attempts: 18
-budget_used_s: 238.45663976558049
-wall_s: 21.183801943999999
+views: 17
+candidates: 2564
+attempts: 17
+budget_used_s: 232.7600722785302
+wall_s: 19.690145899000001
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.00032051700000000003
+final_unknown_m3: 0.00020052899999999999

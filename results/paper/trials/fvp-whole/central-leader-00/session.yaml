@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2978
+candidates: 2860
 attempts: 18
-budget_used_s: 230.94888223249603
-wall_s: 23.361801895999999
+budget_used_s: 228.18506267323284
+wall_s: 24.004006379
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00016966800000000002
+final_unknown_m3: 0.00013805100000000001

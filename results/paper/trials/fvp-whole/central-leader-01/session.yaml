@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 20
-candidates: 3428
-attempts: 20
-budget_used_s: 239.51491254156508
-wall_s: 27.147727382999999
+views: 19
+candidates: 3130
+attempts: 19
+budget_used_s: 232.86844721199941
+wall_s: 27.534062239000001
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 0.00031679099999999997
+final_unknown_m3: 0.00013880699999999999

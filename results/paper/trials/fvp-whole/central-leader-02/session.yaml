@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2658
+candidates: 3003
 attempts: 18
-budget_used_s: 228.90600754071832
-wall_s: 24.528688148000001
+budget_used_s: 234.0914597153029
+wall_s: 20.297407918000001
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
-final_unknown_m3: 0.00010389600000000001
+final_unknown_m3: 0.00011037600000000002

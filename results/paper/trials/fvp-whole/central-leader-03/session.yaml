@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2503
+candidates: 2520
 attempts: 18
-budget_used_s: 232.51957111903837
-wall_s: 21.951098853000001
+budget_used_s: 239.41161015567826
+wall_s: 23.42426961
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
-final_unknown_m3: 0.000224181
+final_unknown_m3: 0.00010670400000000001

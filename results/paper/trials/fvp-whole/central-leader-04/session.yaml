@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2646
-attempts: 18
-budget_used_s: 236.98432296235404
-wall_s: 24.130920935999999
+views: 17
+candidates: 2677
+attempts: 17
+budget_used_s: 228.80888831822003
+wall_s: 23.392989240999999
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 8.7939000000000013e-05
+final_unknown_m3: 6.8985000000000004e-05

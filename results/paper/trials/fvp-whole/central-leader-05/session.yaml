@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2510
-attempts: 19
-budget_used_s: 236.9602389353683
-wall_s: 20.550002288999998
+views: 17
+candidates: 2262
+attempts: 17
+budget_used_s: 232.89202714117897
+wall_s: 19.195395141999999
 stop_reason: budget
 initial_unknown_m3: 0.00090447300000000004
-final_unknown_m3: 0.00020050199999999997
+final_unknown_m3: 8.5320000000000017e-05

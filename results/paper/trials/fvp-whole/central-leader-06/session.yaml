@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2252
-attempts: 16
-budget_used_s: 232.72358316596143
-wall_s: 19.119955817000001
+views: 18
+candidates: 2601
+attempts: 18
+budget_used_s: 232.2549073457011
+wall_s: 22.640424887000002
 stop_reason: budget
 initial_unknown_m3: 0.00090412199999999993
-final_unknown_m3: 6.1344000000000001e-05
+final_unknown_m3: 0.000138267

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 17
-candidates: 2709
+candidates: 2719
 attempts: 17
-budget_used_s: 231.28724451159425
-wall_s: 21.529769663
+budget_used_s: 229.87067568817474
+wall_s: 26.512762408
 stop_reason: budget
 initial_unknown_m3: 0.00090409500000000005
-final_unknown_m3: 1.8683999999999999e-05
+final_unknown_m3: 2.9133000000000004e-05

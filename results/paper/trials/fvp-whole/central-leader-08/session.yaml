@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 4031
-attempts: 19
-budget_used_s: 234.64199579892858
-wall_s: 25.962322306000001
+views: 18
+candidates: 3674
+attempts: 18
+budget_used_s: 228.31124049492675
+wall_s: 21.359807579000002
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 0.00025328700000000004
+final_unknown_m3: 0.00042160499999999997

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 2900
+candidates: 3037
 attempts: 19
-budget_used_s: 231.11743627924591
-wall_s: 24.381416765000001
+budget_used_s: 236.81756665336513
+wall_s: 25.052146626999999
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.000273942
+final_unknown_m3: 0.00021853800000000003

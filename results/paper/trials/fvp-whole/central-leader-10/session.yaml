@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2262
-attempts: 16
-budget_used_s: 226.14387000122605
-wall_s: 21.079553953000001
+views: 17
+candidates: 2312
+attempts: 17
+budget_used_s: 229.13929860728126
+wall_s: 20.087695180000001
 stop_reason: budget
 initial_unknown_m3: 0.000904581
-final_unknown_m3: 9.1476000000000003e-05
+final_unknown_m3: 5.0517000000000011e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 3163
+candidates: 2492
 attempts: 18
-budget_used_s: 230.4844252103635
-wall_s: 17.593991582000001
+budget_used_s: 238.29570957601533
+wall_s: 19.064498888999999
 stop_reason: budget
 initial_unknown_m3: 0.00090409500000000005
-final_unknown_m3: 0.00036495900000000004
+final_unknown_m3: 0.00018270900000000003

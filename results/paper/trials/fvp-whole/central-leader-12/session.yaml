@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 1542
-attempts: 17
-budget_used_s: 228.871000385999
-wall_s: 19.238114241000002
+views: 18
+candidates: 1167
+attempts: 18
+budget_used_s: 231.34105559647728
+wall_s: 17.268795931
 stop_reason: budget
 initial_unknown_m3: 0.00090536399999999997
-final_unknown_m3: 0.00026206200000000003
+final_unknown_m3: 0.00018905400000000002

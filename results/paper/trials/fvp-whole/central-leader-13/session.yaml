@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 16
-candidates: 2233
-attempts: 16
-budget_used_s: 225.91295613689172
-wall_s: 22.211942572000002
+views: 18
+candidates: 3055
+attempts: 18
+budget_used_s: 229.32916558431162
+wall_s: 21.764816024000002
 stop_reason: budget
 initial_unknown_m3: 0.00090512100000000005
-final_unknown_m3: 9.9603000000000002e-05
+final_unknown_m3: 0.00010354500000000001

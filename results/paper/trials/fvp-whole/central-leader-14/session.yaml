@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 2493
+candidates: 2618
 attempts: 19
-budget_used_s: 236.78875384651025
-wall_s: 22.242244885000002
+budget_used_s: 234.1846804209251
+wall_s: 20.167910374000002
 stop_reason: budget
 initial_unknown_m3: 0.00090574200000000007
-final_unknown_m3: 0.00037211400000000005
+final_unknown_m3: 0.00055692900000000006

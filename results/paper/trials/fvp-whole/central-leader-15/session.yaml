@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2845
-attempts: 18
-budget_used_s: 230.40096158150749
-wall_s: 20.132638858
+views: 19
+candidates: 3021
+attempts: 19
+budget_used_s: 237.70447295351767
+wall_s: 22.446591160000001
 stop_reason: budget
 initial_unknown_m3: 0.000905607
-final_unknown_m3: 0.00017128800000000002
+final_unknown_m3: 0.00029511000000000001

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2828
+candidates: 2766
 attempts: 18
-budget_used_s: 228.45864440606354
-wall_s: 17.842867992999999
+budget_used_s: 229.36319880366261
+wall_s: 21.649993028000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00016872299999999999
+final_unknown_m3: 0.00020611800000000001

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3601
+views: 18
+candidates: 2980
 attempts: 18
-budget_used_s: 240.13804463039901
-wall_s: 22.635934840000001
+budget_used_s: 234.09296095278197
+wall_s: 26.617664182999999
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 0.000156303
+final_unknown_m3: 0.000152955

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2550
-attempts: 18
-budget_used_s: 230.39859640742213
-wall_s: 25.157187484000001
+views: 17
+candidates: 2544
+attempts: 17
+budget_used_s: 231.67991896235299
+wall_s: 21.093107003
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.00012892500000000003
+final_unknown_m3: 5.1732000000000005e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2661
+views: 17
+candidates: 2494
 attempts: 18
-budget_used_s: 234.14575150718841
-wall_s: 23.811428463999999
+budget_used_s: 231.17657504971999
+wall_s: 20.479387793000001
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
-final_unknown_m3: 4.4766000000000005e-05
+final_unknown_m3: 2.1168000000000001e-05

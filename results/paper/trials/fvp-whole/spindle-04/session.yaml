@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 2949
+candidates: 3050
 attempts: 19
-budget_used_s: 234.58915369885369
-wall_s: 24.601114025000001
+budget_used_s: 239.25086427278941
+wall_s: 22.330831164999999
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 0.00028620000000000002
+final_unknown_m3: 0.000194778

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 17
-candidates: 2647
+candidates: 2894
 attempts: 17
-budget_used_s: 230.5470163136049
-wall_s: 25.448289183
+budget_used_s: 227.44632975246552
+wall_s: 21.489116987999999
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 0.00011086200000000001
+final_unknown_m3: 0.00011161800000000001

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 3366
+candidates: 3500
 attempts: 18
-budget_used_s: 237.8817113507005
-wall_s: 17.210938339999998
+budget_used_s: 238.16357014626874
+wall_s: 21.305629907
 stop_reason: budget
 initial_unknown_m3: 0.00071909100000000004
-final_unknown_m3: 0.00024980400000000001
+final_unknown_m3: 0.00017315100000000002

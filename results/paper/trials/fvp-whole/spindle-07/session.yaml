@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2453
-attempts: 17
-budget_used_s: 230.3058364840436
-wall_s: 20.617173054999999
+views: 18
+candidates: 2746
+attempts: 18
+budget_used_s: 237.12676562498081
+wall_s: 24.167230321000002
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
-final_unknown_m3: 4.0958999999999999e-05
+final_unknown_m3: 1.8765000000000001e-05

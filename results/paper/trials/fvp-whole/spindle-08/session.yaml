@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2903
+candidates: 2847
 attempts: 18
-budget_used_s: 233.34469364269447
-wall_s: 20.271904145000001
+budget_used_s: 233.02583617904796
+wall_s: 20.228660746999999
 stop_reason: budget
 initial_unknown_m3: 0.00090420300000000012
-final_unknown_m3: 0.00015076799999999999
+final_unknown_m3: 0.000203148

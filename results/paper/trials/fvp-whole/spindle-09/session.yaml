@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2655
+candidates: 2615
 attempts: 18
-budget_used_s: 230.75276411571238
-wall_s: 18.362398015
+budget_used_s: 230.32827311212884
+wall_s: 18.972294317999999
 stop_reason: budget
 initial_unknown_m3: 0.000905607
-final_unknown_m3: 0.00037378800000000006
+final_unknown_m3: 0.00043416000000000006

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2967
-attempts: 19
-budget_used_s: 236.47575595557473
-wall_s: 20.322207121000002
+views: 18
+candidates: 2938
+attempts: 18
+budget_used_s: 234.03713872337528
+wall_s: 20.230221564000001
 stop_reason: budget
 initial_unknown_m3: 0.0009056340000000001
-final_unknown_m3: 0.00028827900000000001
+final_unknown_m3: 8.6373000000000008e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3767
-attempts: 19
-budget_used_s: 238.3116034966491
-wall_s: 29.463199354
+views: 17
+candidates: 3102
+attempts: 18
+budget_used_s: 237.89075143820622
+wall_s: 19.295989014
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00019059300000000002
+final_unknown_m3: 2.7216000000000002e-05

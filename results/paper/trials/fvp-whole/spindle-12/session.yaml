@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 3506
+candidates: 3249
 attempts: 19
-budget_used_s: 239.18282406443188
-wall_s: 18.176263655
+budget_used_s: 239.89726963737266
+wall_s: 17.228724972999998
 stop_reason: budget
 initial_unknown_m3: 0.00052344900000000005
-final_unknown_m3: 0.00011493900000000001
+final_unknown_m3: 0.00011869200000000001

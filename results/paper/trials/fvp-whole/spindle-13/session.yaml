@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2591
-attempts: 19
-budget_used_s: 238.47100551791397
-wall_s: 20.640983161000001
+views: 18
+candidates: 2532
+attempts: 18
+budget_used_s: 232.59990319739234
+wall_s: 17.755093627000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00020025900000000002
+final_unknown_m3: 0.00011769300000000001

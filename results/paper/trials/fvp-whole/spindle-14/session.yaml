@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2571
+views: 18
+candidates: 3012
 attempts: 18
-budget_used_s: 233.65072219457664
-wall_s: 22.334763138
+budget_used_s: 233.35088347875467
+wall_s: 18.796432172999999
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 2.9538000000000001e-05
+final_unknown_m3: 7.751700000000001e-05

@@ -18,7 +18,7 @@ robot_base:
     y: 0
     z: -0
 joint_limits:
-  file: share/fvp/robots/joint_limits.yaml
+  file: data/robots/joint_limits.yaml
   timed_at:
     slider_joint:
       max_velocity: 0.14999999999999999
@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2469
+candidates: 2354
 attempts: 18
-budget_used_s: 227.59377498615441
-wall_s: 18.213817430999999
+budget_used_s: 231.82598269284063
+wall_s: 17.316327694999998
 stop_reason: budget
 initial_unknown_m3: 0.0006580440000000001
-final_unknown_m3: 0.00033795900000000003
+final_unknown_m3: 0.000218376

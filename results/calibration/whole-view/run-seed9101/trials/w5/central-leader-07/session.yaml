@@ -1,0 +1,51 @@
+planner: w5
+seed: 6015827588290973689
+budget_s: 120
+compute_time: measured
+capture_latency_s: 10.5
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.10213133333333334
+    y: -1.3586669999999998
+    z: 1.0623443333333333
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+joint_limits:
+  file: data/robots/joint_limits.yaml
+  timed_at:
+    slider_joint:
+      max_velocity: 0.14999999999999999
+      max_acceleration: 0.5
+    shoulder_pan_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    shoulder_lift_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    elbow_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_1_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_2_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_3_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+views: 8
+candidates: 1142
+attempts: 8
+budget_used_s: 106.19580599092033
+wall_s: 12.064035407
+stop_reason: budget
+initial_unknown_m3: 0.00090501300000000008
+final_unknown_m3: 8.7425999999999999e-05
