@@ -17,8 +17,8 @@ if [ ${#targets[@]} -eq 0 ]; then
            fuzz_joint_limits)
 fi
 
-launcher=()
-command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+# shellcheck source=scripts/ccache-env.sh
+. scripts/ccache-env.sh
 # Not -Werror: clang warns where GCC (the release and asan presets, -Werror) does not.
 cmake --preset fuzz -DFVP_WERROR=OFF "${launcher[@]}" > /dev/null
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]}"

@@ -20,6 +20,8 @@ packages=(
   python3-yaml
   # The fuzz preset: clang with libFuzzer (scripts/fuzz.sh).
   clang libfuzzer-14-dev
+  # Compiler cache: CI rebuilds from a fresh clone (scripts/ccache-env.sh).
+  ccache
 )
 
 missing=()

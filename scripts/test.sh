@@ -11,7 +11,11 @@ preset=${FVP_PRESET:-release}
 jobs=${FVP_JOBS:-2}
 
 scripts/install-deps.sh
-cmake --preset "$preset" -DFVP_WERROR=ON
+# ccache, keyed on paths relative to the checkout, so a fresh clone reuses the
+# objects of an earlier one (scripts/ccache-env.sh).
+# shellcheck source=scripts/ccache-env.sh
+. scripts/ccache-env.sh
+cmake --preset "$preset" -DFVP_WERROR=ON "${launcher[@]}"
 cmake --build --preset "$preset" -j "$jobs"
 IFS='|' read -r -a selections <<< "${FVP_CTEST_ARGS:-}"
 [ ${#selections[@]} -eq 0 ] && selections=("")

@@ -1,6 +1,8 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -128,16 +130,47 @@ const char* toString(PlanStatus status) {
   return "unknown";
 }
 
+// What every plan shares: the checker, the joint space with the limits as its
+// bounds, and the space information that checks states against both. On the
+// heap, so the validity check's pointer survives a move of the planner.
+struct MotionPlanner::Ompl {
+  explicit Ompl(const CollisionChecker& c)
+      : checker(c), space(std::make_shared<ob::RealVectorStateSpace>(kRobotDof)) {
+    const RobotModel& model = checker.model();
+    ob::RealVectorBounds bounds(kRobotDof);
+    for (int i = 0; i < kRobotDof; ++i) {
+      bounds.setLow(static_cast<unsigned>(i), model.joints()[static_cast<std::size_t>(i)].lower);
+      bounds.setHigh(static_cast<unsigned>(i), model.joints()[static_cast<std::size_t>(i)].upper);
+    }
+    space->setBounds(bounds);
+    info = std::make_shared<ob::SpaceInformation>(space);
+    info->setStateValidityChecker([this](const ob::State* state) {
+      const JointVector q = toJoints(state);
+      return checker.model().withinLimits(q) && !checker.inCollision(q);
+    });
+  }
+
+  CollisionChecker checker;
+  std::shared_ptr<ob::RealVectorStateSpace> space;
+  ob::SpaceInformationPtr info;
+  std::mutex plan_mutex;  // a plan sets the space's sampler seed and the check resolution
+};
+
 MotionPlanner::MotionPlanner(const CollisionChecker& checker)
-    : checker_(checker), ik_(checker.model()) {
+    : ompl_(std::make_unique<Ompl>(checker)), ik_(checker.model()) {
   quietAndSeedOmpl();
 }
+MotionPlanner::~MotionPlanner() = default;
+MotionPlanner::MotionPlanner(MotionPlanner&&) noexcept = default;
+
+CollisionChecker& MotionPlanner::checker() { return ompl_->checker; }
+const CollisionChecker& MotionPlanner::checker() const { return ompl_->checker; }
 
 bool MotionPlanner::pathValid(const std::vector<JointVector>& path, double resolution) const {
   if (!(resolution > 0.0)) throw Error("path check resolution must be positive");
-  const RobotModel& model = checker_.model();
+  const RobotModel& model = checker().model();
   const auto valid = [&](const JointVector& q) {
-    return model.withinLimits(q) && !checker_.inCollision(q);
+    return model.withinLimits(q) && !checker().inCollision(q);
   };
   if (path.empty()) return false;
   if (!valid(path.front())) return false;
@@ -153,7 +186,7 @@ bool MotionPlanner::pathValid(const std::vector<JointVector>& path, double resol
 
 std::vector<JointVector> MotionPlanner::shortcut(std::vector<JointVector> path, double resolution,
                                                  int attempts, Rng& rng) const {
-  const JointVector speed = checker_.model().velocityLimits();
+  const JointVector speed = checker().model().velocityLimits();
   const auto cost = [&](const JointVector& a, const JointVector& b) {
     return travelTime(a, b, speed);
   };
@@ -193,21 +226,55 @@ std::vector<JointVector> MotionPlanner::shortcut(std::vector<JointVector> path, 
   return greedy(path);
 }
 
+std::vector<JointVector> MotionPlanner::search(const JointVector& start, const JointVector& goal,
+                                              const PlanOptions& options) const {
+  const std::lock_guard<std::mutex> lock(ompl_->plan_mutex);
+  const auto& space = ompl_->space;
+  // The samples that grow the trees come from this plan's seed.
+  auto samplers = std::make_shared<std::uint64_t>(0);
+  const Rng rng(options.seed);
+  space->setStateSamplerAllocator([rng, samplers](const ob::StateSpace* s) {
+    return std::make_shared<JointSampler>(s, rng.fork((*samplers)++));
+  });
+  // OMPL's resolution is a fraction of the space's extent, measured along
+  // the straight line: a Euclidean step <= check_resolution bounds every joint's step.
+  ompl_->info->setStateValidityCheckingResolution(options.check_resolution /
+                                                  space->getMaximumExtent());
+  ompl_->info->setup();  // the space's segment length follows the new resolution
+  auto problem = std::make_shared<ob::ProblemDefinition>(ompl_->info);
+  ob::ScopedState<> from(space), to(space);
+  for (int i = 0; i < kRobotDof; ++i) {
+    from[static_cast<unsigned>(i)] = start[i];
+    to[static_cast<unsigned>(i)] = goal[i];
+  }
+  problem->setStartAndGoalStates(from, to);
+  const ob::PlannerPtr planner = makePlanner(options.planner, ompl_->info);
+  planner->setProblemDefinition(problem);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(options.time_limit);
+  std::vector<JointVector> waypoints;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution())
+    return waypoints;
+  for (const ob::State* state : problem->getSolutionPath()->as<og::PathGeometric>()->getStates())
+    waypoints.push_back(toJoints(state));
+  return waypoints;
+}
+
 PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal,
                                const PlanOptions& options) const {
   const auto began = Clock::now();
-  const RobotModel& model = checker_.model();
+  const RobotModel& model = checker().model();
   if (!model.withinLimits(start))
     return failure(PlanStatus::StartInvalid,
                    "start " + describe(start) + " is outside the joint limits", began);
-  if (const auto contact = checker_.firstContact(start))
+  if (const auto contact = checker().firstContact(start))
     return failure(PlanStatus::StartInvalid,
                    "start is in collision (" + contact->first + " with " + contact->second + ")",
                    began);
   if (!model.withinLimits(goal))
     return failure(PlanStatus::GoalInvalid,
                    "goal " + describe(goal) + " is outside the joint limits", began);
-  if (const auto contact = checker_.firstContact(goal))
+  if (const auto contact = checker().firstContact(goal))
     return failure(PlanStatus::GoalInCollision,
                    "goal is in collision (" + contact->first + " with " + contact->second + ")",
                    began);
@@ -216,42 +283,12 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
   if (pathValid({start, goal}, options.check_resolution)) {
     waypoints = {start, goal};  // the straight line is free: nothing to search
   } else {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(kRobotDof);
-    ob::RealVectorBounds bounds(kRobotDof);
-    for (int i = 0; i < kRobotDof; ++i) {
-      bounds.setLow(static_cast<unsigned>(i), model.joints()[static_cast<std::size_t>(i)].lower);
-      bounds.setHigh(static_cast<unsigned>(i), model.joints()[static_cast<std::size_t>(i)].upper);
-    }
-    space->setBounds(bounds);
-    auto samplers = std::make_shared<std::uint64_t>(0);
-    const Rng rng(options.seed);
-    space->setStateSamplerAllocator([rng, samplers](const ob::StateSpace* s) {
-      return std::make_shared<JointSampler>(s, rng.fork((*samplers)++));
-    });
-    og::SimpleSetup setup(space);
-    setup.setStateValidityChecker([this, &model](const ob::State* state) {
-      const JointVector q = toJoints(state);
-      return model.withinLimits(q) && !checker_.inCollision(q);
-    });
-    // OMPL's resolution is a fraction of the space's extent, measured along
-    // the straight line: a Euclidean step <= check_resolution bounds every joint's step.
-    setup.getSpaceInformation()->setStateValidityCheckingResolution(options.check_resolution /
-                                                                    space->getMaximumExtent());
-    setup.setPlanner(makePlanner(options.planner, setup.getSpaceInformation()));
-    ob::ScopedState<> from(space), to(space);
-    for (int i = 0; i < kRobotDof; ++i) {
-      from[static_cast<unsigned>(i)] = start[i];
-      to[static_cast<unsigned>(i)] = goal[i];
-    }
-    setup.setStartAndGoalStates(from, to);
-    const ob::PlannerStatus status = setup.solve(options.time_limit);
-    if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.haveExactSolutionPath()) {
+    waypoints = search(start, goal, options);
+    if (waypoints.empty()) {
       std::ostringstream reason;
       reason << options.planner << " found no path within " << options.time_limit << " s";
       return failure(PlanStatus::NoPath, reason.str(), began);
     }
-    for (const ob::State* state : setup.getSolutionPath().getStates())
-      waypoints.push_back(toJoints(state));
     if (options.simplify) {
       Rng rng = Rng(options.seed).fork(0x5105);
       waypoints = shortcut(waypoints, options.check_resolution, options.simplify_attempts, rng);
@@ -273,7 +310,7 @@ PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal
 PlanResult MotionPlanner::planToPose(const JointVector& start, const Pose& camera_goal,
                                      const PlanOptions& options) const {
   const auto began = Clock::now();
-  const IkResult ik = ik_.solve(camera_goal, start, &checker_, options.ik);
+  const IkResult ik = ik_.solve(camera_goal, start, &checker(), options.ik);
   if (!ik.ok())
     return failure(ik.status == IkResult::Status::Unreachable ? PlanStatus::GoalUnreachable
                                                               : PlanStatus::GoalInCollision,

@@ -13,6 +13,7 @@
 #include <fvp/robot/joints.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <fvp/robot/trajectory.hpp>
+#include <memory>
 #include <string>
 
 namespace fvp {
@@ -58,14 +59,18 @@ struct PlanResult {
 class MotionPlanner {
  public:
   /// Copies `checker` (with its environment); keeps a reference to its model.
+  /// Builds the joint space and its OMPL validity check once, for every plan.
   explicit MotionPlanner(const CollisionChecker& checker);
+  ~MotionPlanner();
+  MotionPlanner(MotionPlanner&&) noexcept;
 
   /// The checker in use, e.g. to give it a new environment between plans.
-  CollisionChecker& checker() { return checker_; }
-  const CollisionChecker& checker() const { return checker_; }
+  CollisionChecker& checker();
+  const CollisionChecker& checker() const;
   /// The camera IK used by planToPose (e.g. for reachability tests of viewpoints).
   const InverseKinematics& ik() const { return ik_; }
 
+  /// One plan at a time: concurrent calls on one planner wait for each other.
   PlanResult plan(const JointVector& start, const JointVector& goal,
                   const PlanOptions& options = {}) const;
   /// IK (slider search, nearest collision-free solution) then plan.
@@ -81,8 +86,12 @@ class MotionPlanner {
                                     Rng& rng) const;
 
  private:
-  CollisionChecker checker_;
+  struct Ompl;  // OMPL stays out of this header
+  std::unique_ptr<Ompl> ompl_;
   InverseKinematics ik_;
+  /// OMPL's search from `start` to `goal`; empty when it found no path in time.
+  std::vector<JointVector> search(const JointVector& start, const JointVector& goal,
+                                  const PlanOptions& options) const;
 };
 
 }  // namespace fvp
