@@ -89,6 +89,31 @@ TEST_F(MotionPlannerTest, SameSeedSamePath) {
     EXPECT_EQ(a.trajectory.waypoints()[i], b.trajectory.waypoints()[i]);
 }
 
+// The joint space is built once per planner: a plan must not depend on the
+// plans before it, on a move of the planner, or on a stale environment.
+TEST_F(MotionPlannerTest, PlansDependOnlyOnTheirInputsAcrossReuseAndMoves) {
+  PlanOptions options;
+  options.time_limit = 10.0;
+  options.seed = 4;
+  const PlanResult fresh = MotionPlanner(checker_).plan(ready(-kPi / 2), ready(kPi / 2), options);
+  ASSERT_TRUE(fresh.ok()) << fresh.reason;
+
+  MotionPlanner used(checker_);
+  PlanOptions other = options;
+  other.seed = 9;
+  other.check_resolution = 0.05;
+  ASSERT_TRUE(used.plan(ready(kPi / 2), ready(-kPi / 2), other).ok());
+  const MotionPlanner moved(std::move(used));
+  const PlanResult again = moved.plan(ready(-kPi / 2), ready(kPi / 2), options);
+  ASSERT_TRUE(again.ok()) << again.reason;
+  EXPECT_EQ(again.trajectory.waypoints(), fresh.trajectory.waypoints());
+
+  MotionPlanner cleared(checker_);
+  cleared.checker().setEnvironment(std::make_shared<octomap::OcTree>(0.01));
+  EXPECT_EQ(cleared.plan(ready(-kPi / 2), ready(kPi / 2), options).trajectory.waypoints().size(),
+            2u);  // nothing left in the way: the straight line
+}
+
 TEST_F(MotionPlannerTest, FreeStraightLineNeedsNoSearch) {
   const MotionPlanner planner(checker_);
   const PlanResult result = planner.plan(ready(-kPi / 2), ready(-kPi / 2 + 0.5));
