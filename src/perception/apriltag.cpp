@@ -119,6 +119,7 @@ std::vector<TagDetection> detectAt(const cv::Mat& grey, double decimate, const S
 
 std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& camera,
                                      const Pose& camera_pose, const TagOptions& options) {
+  options.validate();
   if (image.empty() || image.depth() != CV_8U) throw Error("AprilTag: image must be 8-bit");
   if (!(options.size_m > 0)) throw Error("AprilTag: tag size must be positive");
   cv::Mat grey;

@@ -87,6 +87,7 @@ std::vector<DetectionCentroid> detectionCentroids(const cv::Mat& disparity, cons
                                                   const StereoCamera& camera,
                                                   const std::optional<AttentionRegion>& attention,
                                                   const CentroidOptions& options) {
+  options.validate();
   if (disparity.type() != CV_32FC1) throw Error("centroids: disparity must be CV_32FC1");
   if (mask.type() == CV_8UC1) {
     cv::Mat wide;

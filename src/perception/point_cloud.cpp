@@ -8,6 +8,7 @@ namespace fvp {
 
 LabeledCloud cloudFromFrame(const cv::Mat& disparity, const cv::Mat& mask, const Pose& camera_pose,
                             const StereoCamera& camera, const CloudOptions& options) {
+  options.validate();
   if (disparity.type() != CV_32FC1) throw Error("disparity must be CV_32FC1");
   if (!mask.empty() && (mask.type() != CV_16UC1 || mask.size() != disparity.size()))
     throw Error("mask must be CV_16UC1 of the disparity's size");

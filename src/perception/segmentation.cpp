@@ -184,6 +184,7 @@ cv::Mat classifyPalette(const cv::Mat& bgr, double hsv_threshold, double value_w
 
 cv::Mat segmentFruitlets(const cv::Mat& bgr, const cv::Mat& disparity, const StereoCamera& camera,
                          const SegmentationOptions& options) {
+  options.validate();
   if (disparity.type() != CV_32FC1 || disparity.size() != bgr.size())
     throw Error("segmentation: disparity must be CV_32FC1 of the image's size");
   const cv::Mat colors = classifyPalette(bgr, options.hsv_threshold, options.value_weight);

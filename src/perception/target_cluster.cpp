@@ -114,6 +114,7 @@ std::string metres(double value) {
 
 DensityClusters densityClusters(const std::vector<Eigen::Vector3d>& points,
                                 const DensityOptions& options) {
+  options.validate();
   if (!(options.resolution > 0) || !(options.sigma > 0))
     throw Error("density map: resolution and sigma must be positive");
   DensityClusters clusters;
@@ -130,6 +131,7 @@ DensityClusters densityClusters(const std::vector<Eigen::Vector3d>& points,
 AttentionRegion fitAttentionSphere(const std::vector<Eigen::Vector3d>& cluster,
                                    const std::vector<Eigen::Vector3d>& others,
                                    const SphereOptions& options) {
+  options.validate();
   if (cluster.empty()) throw Error("attention sphere: the cluster has no fruitlet");
   AttentionRegion region;
   region.center = std::accumulate(cluster.begin(), cluster.end(), Eigen::Vector3d(0, 0, 0)) /
@@ -151,6 +153,7 @@ AttentionRegion fitAttentionSphere(const std::vector<Eigen::Vector3d>& cluster,
 TargetResult findTarget(const cv::Mat& left, const cv::Mat& disparity, const cv::Mat& mask,
                         const Pose& camera_pose, const StereoCamera& camera,
                         const TargetOptions& options) {
+  options.validate();
   TargetResult result;
   const std::vector<TagDetection> tags = detectTags(left, camera, camera_pose, options.tag);
   const auto tag = std::find_if(tags.begin(), tags.end(), [&](const TagDetection& t) {

@@ -61,6 +61,7 @@ std::vector<JointVector> InverseKinematics::solveAtSlider(const Pose& camera, do
 
 std::vector<JointVector> InverseKinematics::solveAll(const Pose& camera, const JointVector& current,
                                                      const IkOptions& options) const {
+  options.validate();
   const RobotJoint& slider = model_.joints().front();
   std::vector<double> positions;
   if (current[0] >= slider.lower && current[0] <= slider.upper) positions.push_back(current[0]);

@@ -1,7 +1,7 @@
-#include <ompl/base/StateSampler.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -227,7 +227,7 @@ std::vector<JointVector> MotionPlanner::shortcut(std::vector<JointVector> path, 
 }
 
 std::vector<JointVector> MotionPlanner::search(const JointVector& start, const JointVector& goal,
-                                              const PlanOptions& options) const {
+                                               const PlanOptions& options) const {
   const std::lock_guard<std::mutex> lock(ompl_->plan_mutex);
   const auto& space = ompl_->space;
   // The samples that grow the trees come from this plan's seed.
@@ -253,8 +253,7 @@ std::vector<JointVector> MotionPlanner::search(const JointVector& start, const J
   planner->setup();
   const ob::PlannerStatus status = planner->solve(options.time_limit);
   std::vector<JointVector> waypoints;
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution())
-    return waypoints;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution()) return waypoints;
   for (const ob::State* state : problem->getSolutionPath()->as<og::PathGeometric>()->getStates())
     waypoints.push_back(toJoints(state));
   return waypoints;
@@ -262,6 +261,7 @@ std::vector<JointVector> MotionPlanner::search(const JointVector& start, const J
 
 PlanResult MotionPlanner::plan(const JointVector& start, const JointVector& goal,
                                const PlanOptions& options) const {
+  options.validate();
   const auto began = Clock::now();
   const RobotModel& model = checker().model();
   if (!model.withinLimits(start))

@@ -48,6 +48,7 @@ WorkspaceTree& WorkspaceTree::operator=(const WorkspaceTree& other) {
 
 WorkspaceTree WorkspaceTree::build(const RobotModel& robot, const WorkspaceOptions& options,
                                    WorkspaceStats* stats) {
+  options.validate();
   const auto began = std::chrono::steady_clock::now();
   WorkspaceTree workspace(options.resolution);
   RobotModel model = robot;  // camera positions in the base frame

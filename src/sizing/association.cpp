@@ -59,7 +59,7 @@ Graph associationGraph(const std::vector<AssociationNode>& nodes, double tau) {
 
 std::vector<AssociationRow> associate(const std::vector<AssociationNode>& nodes,
                                       const AssociationOptions& options) {
-  if (!(options.tau > 0)) throw Error("association: tau must be > 0");
+  options.validate();
   std::vector<AssociationRow> rows;
   rows.reserve(nodes.size());
   for (const AssociationNode& node : nodes) rows.push_back({node.frame, node.detection, -1});

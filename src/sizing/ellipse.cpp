@@ -88,6 +88,7 @@ double maskDisparity(const cv::Mat& labels, const cv::Mat& disparity, int detect
 std::optional<EllipseRow> fitDetectionEllipse(const cv::Mat& labels, const cv::Mat& disparity,
                                               int detection, double baseline,
                                               const EllipseOptions& options) {
+  options.validate();
   if (!(baseline > 0)) throw Error("ellipse: baseline must be > 0");
   if (detection <= 0) throw Error("ellipse: detection labels start at 1");
   checkLabels(labels);

@@ -130,6 +130,7 @@ std::vector<SizeRow> finalSizes(const std::vector<AssociationRow>& associations,
                                 const std::vector<Eigen::Vector3d>& positions,
                                 const std::vector<EllipseRow>& ellipses,
                                 const FinalSizeOptions& options) {
+  options.validate();
   if (positions.size() != associations.size())
     throw Error("sizes: one position per association row expected");
   std::map<std::pair<int, int>, const EllipseRow*> ellipse_of;

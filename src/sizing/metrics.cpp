@@ -9,6 +9,7 @@ namespace fvp {
 
 Evaluation evaluateSizes(const std::vector<SizeRow>& sizes, const GroundTruth& truth,
                          const MatchOptions& options) {
+  options.validate();
   if (!(options.gate > 0)) throw Error("metrics: the match gate must be > 0");
   const std::vector<FruitletTruth>& fruitlets = truth.fruitlets;
   Evaluation evaluation;

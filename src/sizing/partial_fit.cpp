@@ -112,6 +112,7 @@ double minorAxisError(const Parameters& p, const std::vector<cv::Point2f>& point
 std::vector<cv::Point2f> freeOutline(const cv::Mat& labels, const cv::Mat& disparity, int detection,
                                      double mask_disparity, const std::vector<cv::Point2f>& outline,
                                      const PartialFitOptions& options) {
+  options.validate();
   const int radius = options.occlusion_radius_px;
   std::vector<cv::Point2f> free;
   for (const cv::Point2f& point : outline) {

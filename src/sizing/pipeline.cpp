@@ -136,12 +136,14 @@ std::vector<Eigen::Vector3d> registeredPositions(const CaptureFolder& capture,
 
 std::vector<CentroidRow> writeCentroidsStep(const SizingWorkspace& ws,
                                             const SizingOptions& options) {
+  options.validate();
   std::vector<CentroidRow> rows = captureCentroids(ws.capture(), options.centroids);
   writeCentroids(ws.output("centroids.csv"), rows);
   return rows;
 }
 
 RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const SizingOptions& options) {
+  options.validate();
   const std::vector<RegistrationFrame> frames =
       registrationFrames(ws.capture(), ensureCentroids(ws, options));
   RegistrationResult result = registerFrames(frames, options.registration);
@@ -154,6 +156,7 @@ RegistrationResult writeRegistrationStep(const SizingWorkspace& ws, const Sizing
 
 std::vector<AssociationRow> writeAssociationStep(const SizingWorkspace& ws,
                                                  const SizingOptions& options) {
+  options.validate();
   const std::vector<CentroidRow> centroids = ensureCentroids(ws, options);
   const std::vector<RegistrationRow> registration = ensureRegistration(ws, options);
   const std::vector<Eigen::Vector3d> positions = withFile(ws.input("registration.csv"), [&] {
@@ -168,6 +171,7 @@ std::vector<AssociationRow> writeAssociationStep(const SizingWorkspace& ws,
 }
 
 std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOptions& options) {
+  options.validate();
   const std::vector<AssociationRow> associations = ensureAssociations(ws, options);
   const std::map<DetectionKey, Eigen::Vector3d> registered = registeredByDetection(ws, options);
   std::vector<Eigen::Vector3d> positions;
@@ -187,23 +191,27 @@ std::vector<SizeRow> writeSizingStep(const SizingWorkspace& ws, const SizingOpti
 }
 
 std::vector<CentroidRow> ensureCentroids(const SizingWorkspace& ws, const SizingOptions& options) {
+  options.validate();
   if (ws.hasInput("centroids.csv")) return readCentroids(ws.input("centroids.csv"));
   return writeCentroidsStep(ws, options);
 }
 
 std::vector<RegistrationRow> ensureRegistration(const SizingWorkspace& ws,
                                                 const SizingOptions& options) {
+  options.validate();
   if (!ws.hasInput("registration.csv")) writeRegistrationStep(ws, options);
   return readRegistration(ws.input("registration.csv"));
 }
 
 std::vector<AssociationRow> ensureAssociations(const SizingWorkspace& ws,
                                                const SizingOptions& options) {
+  options.validate();
   if (ws.hasInput("associations.csv")) return readAssociations(ws.input("associations.csv"));
   return writeAssociationStep(ws, options);
 }
 
 std::vector<SizeRow> ensureSizes(const SizingWorkspace& ws, const SizingOptions& options) {
+  options.validate();
   if (ws.hasInput("sizes.csv")) return readSizes(ws.input("sizes.csv"));
   return writeSizingStep(ws, options);
 }

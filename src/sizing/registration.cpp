@@ -69,14 +69,6 @@ class FixedPairResidual final : public ceres::SizedCostFunction<3, 3> {
   Eigen::Matrix3d rotation_a_;
 };
 
-void checkOptions(const RegistrationOptions& options) {
-  if (!(options.bound > 0)) throw Error("registration: bound must be > 0");
-  if (!(options.scale > 0)) throw Error("registration: scale must be > 0");
-  if (options.refine_scale && !(*options.refine_scale > 0))
-    throw Error("registration: refine_scale must be > 0");
-  if (options.max_iterations < 1) throw Error("registration: max_iterations must be >= 1");
-}
-
 int fixedIndex(const std::vector<RegistrationFrame>& frames, const RegistrationOptions& options) {
   const int fixed_frame = options.fixed_frame ? *options.fixed_frame : defaultFixedFrame(frames);
   for (std::size_t i = 0; i < frames.size(); ++i)
@@ -157,7 +149,7 @@ int defaultFixedFrame(const std::vector<RegistrationFrame>& frames) {
 
 RegistrationResult registerFrames(const std::vector<RegistrationFrame>& frames,
                                   const RegistrationOptions& options) {
-  checkOptions(options);
+  options.validate();
   RegistrationResult result;
   result.offsets.assign(frames.size(), Eigen::Vector3d::Zero());
   const int fixed = fixedIndex(frames, options);

@@ -21,13 +21,13 @@ std::string fixed(double value, int decimals) {
 }
 
 // Both axes share one range of whole millimetres around every size.
-struct Range {
+struct AxisRange {
   double lo = 6, hi = 15;
   double x(double mm) const { return kMargin + (mm - lo) / (hi - lo) * kPlot; }
   double y(double mm) const { return kSize - kMargin - (mm - lo) / (hi - lo) * kPlot; }
 };
 
-Range rangeOf(const std::vector<SizeMatch>& matches) {
+AxisRange rangeOf(const std::vector<SizeMatch>& matches) {
   if (matches.empty()) return {};
   double lo = matches.front().true_mm, hi = lo;
   for (const SizeMatch& m : matches) {
@@ -37,7 +37,7 @@ Range rangeOf(const std::vector<SizeMatch>& matches) {
   return {std::floor(lo) - 1, std::ceil(hi) + 1};
 }
 
-void axes(std::ostringstream& svg, const Range& r) {
+void axes(std::ostringstream& svg, const AxisRange& r) {
   const double step = std::max(1.0, std::ceil((r.hi - r.lo) / 10));
   // Counted ticks, not mm += step: at magnitudes where step is below the
   // spacing of doubles the sum would never reach hi.
@@ -71,7 +71,7 @@ void axes(std::ostringstream& svg, const Range& r) {
 }  // namespace
 
 std::string sizePlotSvg(const std::vector<SizeMatch>& matches, const std::string& title) {
-  const Range r = rangeOf(matches);
+  const AxisRange r = rangeOf(matches);
   const LineFit fit = fitSizeLine(matches);
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

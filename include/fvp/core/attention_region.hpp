@@ -8,6 +8,11 @@
 
 namespace fvp {
 
+/// Limits of an Attention Region (docs/input-limits.md): a fruitlet cluster
+/// is ~0.06 m across and within reach of the robot.
+constexpr double kMaxAttentionRadius = 10.0;      // metres
+constexpr double kMaxAttentionDistance = 1000.0;  // metres, |centre| per axis
+
 struct AttentionRegion {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0.06;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/sphere_interval.hpp>
@@ -40,7 +41,17 @@ struct VisibilityOptions {
   /// occlude: its estimated centre and radius are off by a few millimetres.
   double exclusion_margin = 0.004;
   double max_range = 0.6;  // farther surface points are not seen (the map's range)
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void VisibilityOptions::validate() const {
+  requireOption("VisibilityOptions", "unknown_free_path", unknown_free_path, Range::positive(1e9));
+  requireOption("VisibilityOptions", "surface_samples", surface_samples, Range::closed(1, 4096));
+  requireOption("VisibilityOptions", "exclusion_margin", exclusion_margin, Range::nonNegative(1));
+  requireOption("VisibilityOptions", "max_range", max_range, Range::positive(100));
+}
 
 /// A fruitlet as the planner knows it: centre and radius, metres.
 struct FruitletSphere {
@@ -86,6 +97,7 @@ inline Eigen::Vector2d sunflowerPoint(int k, int n) {
 template <class Map>
 double visibleFraction(const Map& map, const StereoCamera& camera, const Pose& pose,
                        const FruitletSphere& fruitlet, const VisibilityOptions& options = {}) {
+  options.validate();
   const Eigen::Vector3d eye = pose.translation();
   const Eigen::Vector3d to_centre = fruitlet.centre - eye;
   const double distance = to_centre.norm();

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>
@@ -29,7 +30,18 @@ struct TagOptions {
   double sigma = 0.0;  // libapriltag quad_sigma (blur)
   int threads = 1;
   double min_decision_margin = 20.0;  // weaker detections are dropped
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void TagOptions::validate() const {
+  requireOption("TagOptions", "size_m", size_m, Range::positive(10));
+  requireOption("TagOptions", "decimate", decimate, Range::closed(1, 16));
+  requireOption("TagOptions", "sigma", sigma, Range::nonNegative(100));
+  requireOption("TagOptions", "threads", threads, Range::closed(1, 1024));
+  requireOption("TagOptions", "min_decision_margin", min_decision_margin, Range::nonNegative(1e6));
+}
 
 struct TagDetection {
   int id = 0;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/io/tables.hpp>
@@ -27,7 +28,7 @@ struct CentroidOptions {
   double discontinuity_abs = 0.004;
   double discontinuity_rel = 0.02;
   /// Points farther than this from the detection's median depth are left
-  /// out (metres; < 0 keeps all): background leaking into a mask.
+  /// out (metres; negative, down to -1, keeps all): background leaking into a mask.
   double max_depth_deviation = 0.015;
   /// A detection with fewer valid points than `min_points`, or than
   /// `min_valid_fraction` of its pixels, has no centroid: where stereo
@@ -44,7 +45,19 @@ struct CentroidOptions {
   /// seen from one side are off by ~3 mm toward the cameras (the paper keeps
   /// the plain mean: false; docs/design.md#centroids-at-the-fruitlet-centre).
   bool surface_to_centre = true;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void CentroidOptions::validate() const {
+  requireOption("CentroidOptions", "discontinuity_abs", discontinuity_abs, Range::closed(-1, 1));
+  requireOption("CentroidOptions", "discontinuity_rel", discontinuity_rel, Range::nonNegative(1));
+  requireOption("CentroidOptions", "max_depth_deviation", max_depth_deviation,
+                Range::closed(-1, 10));
+  requireOption("CentroidOptions", "min_points", min_points, Range::closed(1, 1e8));
+  requireOption("CentroidOptions", "min_valid_fraction", min_valid_fraction, Range::closed(0, 1));
+}
 
 struct DetectionCentroid {
   int detection = 0;                                   // mask label

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <fvp/core/labeled_cloud.hpp>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>
@@ -24,10 +25,20 @@ struct CloudOptions {
   /// A pixel whose depth differs from a valid 8-neighbour by more than
   /// `discontinuity_abs + discontinuity_rel * depth` (metres) lies on a depth
   /// edge, where stereo smears foreground into background ("flying pixels");
-  /// it is dropped. A negative `discontinuity_abs` keeps every pixel.
+  /// it is dropped. A negative `discontinuity_abs` (down to -1) keeps every pixel.
   double discontinuity_abs = 0.004;
   double discontinuity_rel = 0.02;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void CloudOptions::validate() const {
+  requireOption("CloudOptions", "stride", stride, Range::closed(1, 10000));
+  requireOption("CloudOptions", "max_range", max_range, Range::closed(-1e9, 1e6));
+  requireOption("CloudOptions", "discontinuity_abs", discontinuity_abs, Range::closed(-1, 1));
+  requireOption("CloudOptions", "discontinuity_rel", discontinuity_rel, Range::nonNegative(1));
+}
 
 /// A frame's points with roi 1 where the pixel is in a mask, and the camera
 /// centre as origin. `disparity` is CV_32FC1 (invalid = 0 or NaN); `mask` is CV_16UC1 instance

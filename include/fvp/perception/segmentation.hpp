@@ -5,6 +5,7 @@
 // their 3D points (fruitlets of one colour in different clusters are far
 // apart in space even when near in the image); small masks are dropped.
 
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <opencv2/core.hpp>
 
@@ -36,7 +37,24 @@ struct SegmentationOptions {
   /// sized 9 % over the front one). A hole it encloses joins it whatever its
   /// size; what else stays unreached becomes instances of its own, as below.
   int max_growth_px = 2;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void SegmentationOptions::validate() const {
+  requireOption("SegmentationOptions", "hsv_threshold", hsv_threshold, Range::positive(10));
+  requireOption("SegmentationOptions", "value_weight", value_weight, Range::nonNegative(100));
+  requireOption("SegmentationOptions", "dbscan_eps", dbscan_eps, Range::positive(10));
+  requireOption("SegmentationOptions", "dbscan_min_samples", dbscan_min_samples,
+                Range::closed(1, 1000000));
+  requireOption("SegmentationOptions", "min_mask_pixels", min_mask_pixels, Range::closed(0, 1e8));
+  requireOption("SegmentationOptions", "discontinuity_abs", discontinuity_abs,
+                Range::closed(-1, 1));
+  requireOption("SegmentationOptions", "discontinuity_rel", discontinuity_rel,
+                Range::nonNegative(1));
+  requireOption("SegmentationOptions", "max_growth_px", max_growth_px, Range::closed(0, 100));
+}
 
 /// Per-pixel palette index (0..5) of a BGR image, 255 where no palette colour
 /// is within the threshold. CV_8UC1.

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <fvp/core/attention_region.hpp>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/perception/apriltag.hpp>
@@ -21,7 +22,16 @@ struct DensityOptions {
   double sigma = 0.02;        // Gaussian standard deviation, metres
   /// Maxima below this fraction of the largest are ignored (numerical ripples).
   double min_relative_peak = 0.05;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void DensityOptions::validate() const {
+  requireOption("DensityOptions", "resolution", resolution, Range::closed(1e-4, 1));
+  requireOption("DensityOptions", "sigma", sigma, Range::positive(10));
+  requireOption("DensityOptions", "min_relative_peak", min_relative_peak, Range::closed(0, 1));
+}
 
 struct DensityClusters {
   std::vector<Eigen::Vector3d> centres;  // local maxima, strongest first
@@ -39,7 +49,17 @@ struct SphereOptions {
   /// Space kept between the sphere's surface and a fruitlet centre: about a
   /// large fruitlet's radius plus centroid error.
   double margin = 0.01;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void SphereOptions::validate() const {
+  requireOption("SphereOptions", "default_radius", default_radius,
+                Range::positive(kMaxAttentionRadius));
+  requireOption("SphereOptions", "min_radius", min_radius, Range::positive(kMaxAttentionRadius));
+  requireOption("SphereOptions", "margin", margin, Range::nonNegative(10));
+}
 
 /// The sphere around a cluster: centred at the mean of its fruitlet centroids,
 /// radius `default_radius`, grown to reach every cluster fruitlet plus
@@ -57,7 +77,19 @@ struct TargetOptions {
   SphereOptions sphere;
   /// The target centre must lie within this distance of the tag (metres).
   double max_tag_distance = 0.15;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void TargetOptions::validate() const {
+  tag.validate();
+  requireOption("TargetOptions", "tag_id", tag_id, Range::closed(-1, 100000));
+  centroids.validate();
+  density.validate();
+  sphere.validate();
+  requireOption("TargetOptions", "max_tag_distance", max_tag_distance, Range::positive(100));
+}
 
 struct TargetResult {
   TagDetection tag;

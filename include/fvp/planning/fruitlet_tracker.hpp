@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <fvp/core/attention_region.hpp>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/stereo_camera.hpp>
 #include <fvp/map/visibility.hpp>
@@ -61,7 +62,18 @@ struct TrackerOptions {
   /// Fruitlet radius range: 7-14 mm across.
   double min_radius = 0.0035;
   double max_radius = 0.007;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void TrackerOptions::validate() const {
+  requireOption("TrackerOptions", "gate", gate, Range::positive(1));
+  requireOption("TrackerOptions", "max_offset", max_offset, Range::nonNegative(1));
+  requireOption("TrackerOptions", "merge_fraction", merge_fraction, Range::closed(0, 10));
+  requireOption("TrackerOptions", "min_radius", min_radius, Range::positive(1));
+  requireOption("TrackerOptions", "max_radius", max_radius, Range::closed(min_radius, 1));
+}
 
 /// The translation that moves the frame's detections onto the tracks: the
 /// per-axis median of (track - detection) over each detection's nearest
@@ -141,7 +153,7 @@ inline std::vector<int> associateNearest(const std::vector<Eigen::Vector3d>& tra
 
 class FruitletTracker {
  public:
-  explicit FruitletTracker(TrackerOptions options = {}) : options_(options) {}
+  explicit FruitletTracker(TrackerOptions options = {}) : options_(options) { options_.validate(); }
 
   /// Registers and associates the detections of one frame (mask labels with
   /// a centroid; `attention` limits the points as sizing's centroids do) and

@@ -3,6 +3,7 @@
 // a search over the slider position, choosing the collision-free solution
 // nearest (in travel time) to the current joints.
 
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/robot/joints.hpp>
 #include <fvp/robot/robot_model.hpp>
@@ -20,7 +21,14 @@ struct IkOptions {
   int slider_samples = 41;
   /// Reject solutions in collision (needs a checker).
   bool check_collisions = true;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void IkOptions::validate() const {
+  requireOption("IkOptions", "slider_samples", slider_samples, Range::closed(1, 100000));
+}
 
 struct IkResult {
   enum class Status { Ok, Unreachable, InCollision };

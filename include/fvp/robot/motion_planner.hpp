@@ -6,6 +6,7 @@
 // same path (as long as the planner finishes within its time limit).
 
 #include <cstdint>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/core/rng.hpp>
 #include <fvp/robot/collision_checker.hpp>
@@ -33,7 +34,17 @@ struct PlanOptions {
   std::uint64_t seed = 0;
   /// For planToPose.
   IkOptions ik;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void PlanOptions::validate() const {
+  requireOption("PlanOptions", "time_limit", time_limit, Range::positive(3600));
+  requireOption("PlanOptions", "check_resolution", check_resolution, Range::closed(1e-5, 1));
+  requireOption("PlanOptions", "simplify_attempts", simplify_attempts, Range::closed(0, 1000000));
+  ik.validate();
+}
 
 enum class PlanStatus {
   Ok,

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <fvp/core/checked_number.hpp>
+#include <fvp/core/option_check.hpp>
 #include <fvp/core/pose.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <memory>
@@ -29,7 +30,17 @@ struct WorkspaceOptions {
   unsigned threads = 0;  // 0 = std::thread::hardware_concurrency()
   /// Called now and then from the calling thread with samples done so far.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void WorkspaceOptions::validate() const {
+  requireOption("WorkspaceOptions", "samples", static_cast<double>(samples),
+                Range::closed(1, static_cast<double>(kMaxWorkspaceSamples)));
+  requireOption("WorkspaceOptions", "resolution", resolution, Range::closed(0.001, 1));
+  requireOption("WorkspaceOptions", "threads", threads, Range::closed(0, 1024));
+}
 
 struct WorkspaceStats {
   std::uint64_t samples = 0;

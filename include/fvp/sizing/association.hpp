@@ -5,6 +5,7 @@
 // fruitlet.
 
 #include <Eigen/Core>
+#include <fvp/core/option_check.hpp>
 #include <fvp/io/tables.hpp>
 #include <fvp/sizing/hcs.hpp>
 #include <vector>
@@ -20,7 +21,15 @@ struct AssociationNode {
 struct AssociationOptions {
   double tau = 0.007;   // edge when distance < tau, metres
   int min_cluster = 3;  // clusters with fewer nodes (after the one-per-frame rule) are dropped
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void AssociationOptions::validate() const {
+  requireOption("AssociationOptions", "tau", tau, Range::positive(1));
+  requireOption("AssociationOptions", "min_cluster", min_cluster, Range::closed(1, 100000));
+}
 
 /// The graph of the nodes (node i = nodes[i]).
 Graph associationGraph(const std::vector<AssociationNode>& nodes, double tau);

@@ -5,6 +5,7 @@
 // size = baseline * minor_axis_px / d, d a disparity statistic of the mask,
 // the axes corrected for the pixel-centre hull's inward bias (edge_px).
 
+#include <fvp/core/option_check.hpp>
 #include <fvp/io/tables.hpp>
 #include <fvp/sizing/partial_fit.hpp>
 #include <opencv2/core.hpp>
@@ -29,7 +30,16 @@ struct EllipseOptions {
   double edge_px = 0.3;
   /// The fit to the outline that is not an occlusion edge (partial_mm).
   PartialFitOptions partial;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void EllipseOptions::validate() const {
+  requireOption("EllipseOptions", "min_pixels", min_pixels, Range::closed(1, 1e8));
+  requireOption("EllipseOptions", "edge_px", edge_px, Range::closed(0, 100));
+  partial.validate();
+}
 
 /// The ellipse and size of detection `detection` of `labels` (CV_16UC1 or
 /// CV_8UC1), with `disparity` (CV_32FC1, same size, invalid <= 0 or NaN) and

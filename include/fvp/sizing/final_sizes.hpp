@@ -2,6 +2,7 @@
 // A fruitlet's size from its associated views (docs/design.md#ellipse-sizing).
 
 #include <Eigen/Core>
+#include <fvp/core/option_check.hpp>
 #include <fvp/io/tables.hpp>
 #include <vector>
 
@@ -50,7 +51,18 @@ struct FinalSizeOptions {
   /// occlusion the fit did not see only shrinks it (docs/sizing.md). 0: not
   /// sized.
   int partial_views = 3;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void FinalSizeOptions::validate() const {
+  requireOption("FinalSizeOptions", "min_fill", min_fill, Range::closed(0, 10));
+  requireOption("FinalSizeOptions", "min_aspect", min_aspect, Range::closed(0, 1));
+  requireOption("FinalSizeOptions", "outlier_mads", outlier_mads, Range::nonNegative(100));
+  requireOption("FinalSizeOptions", "outlier_floor", outlier_floor, Range::closed(0, 1));
+  requireOption("FinalSizeOptions", "partial_views", partial_views, Range::closed(0, 1000));
+}
 
 /// One row per fruitlet of `associations` that has at least one sized view
 /// (an ellipse row with the same frame and detection) passing min_fill and

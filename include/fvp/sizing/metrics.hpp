@@ -6,6 +6,7 @@
 // errors over the matches, R^2 that of the least-squares line of predicted on
 // true size.
 
+#include <fvp/core/option_check.hpp>
 #include <fvp/io/ground_truth_io.hpp>
 #include <fvp/io/tables.hpp>
 #include <limits>
@@ -15,7 +16,14 @@ namespace fvp {
 
 struct MatchOptions {
   double gate = 0.01;  // largest centre distance of a match, metres
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void MatchOptions::validate() const {
+  requireOption("MatchOptions", "gate", gate, Range::positive(1));
+}
 
 struct SizeMatch {
   int fruitlet = 0;  // sizes.csv fruitlet

@@ -5,6 +5,7 @@
 // that is not behind, or the image border) is an occlusion edge, where the
 // mask ends because something hides the fruitlet, and is left out.
 
+#include <fvp/core/option_check.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -26,7 +27,18 @@ struct PartialFitOptions {
   /// 0.92 px short of their diameter without it (the disparity's own -0.6 %
   /// taken out), twice the pixel-centre hull's bias (EllipseOptions::edge_px).
   double edge_px = 0.9;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void PartialFitOptions::validate() const {
+  requireOption("PartialFitOptions", "occlusion_radius_px", occlusion_radius_px,
+                Range::closed(0, 100));
+  requireOption("PartialFitOptions", "nearer_fraction", nearer_fraction, Range::closed(0, 1));
+  requireOption("PartialFitOptions", "min_free", min_free, Range::closed(0, 1));
+  requireOption("PartialFitOptions", "edge_px", edge_px, Range::closed(0, 100));
+}
 
 struct PartialFit {
   double major_px = 0, minor_px = 0;  // full axes, pixels, edge_px added

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <fvp/core/option_check.hpp>
 #include <fvp/io/capture_folder.hpp>
 #include <fvp/io/tables.hpp>
 #include <fvp/perception/centroids.hpp>
@@ -26,7 +27,18 @@ struct SizingOptions {
   AssociationOptions association;
   EllipseOptions ellipse;
   FinalSizeOptions final_size;
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void SizingOptions::validate() const {
+  centroids.validate();
+  registration.validate();
+  association.validate();
+  ellipse.validate();
+  final_size.validate();
+}
 
 /// A capture folder and where its sizing tables go: outputs are written to
 /// `out` (default: the capture folder); an input table is read from `out` when

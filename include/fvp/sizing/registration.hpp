@@ -20,6 +20,7 @@
 // ones. The offsets are then reported from the mean frame (meanFrameOffsets), not the fixed one.
 
 #include <Eigen/Core>
+#include <fvp/core/option_check.hpp>
 #include <optional>
 #include <vector>
 
@@ -39,7 +40,20 @@ struct RegistrationOptions {
   int max_iterations = 200;
   std::optional<int> fixed_frame;  // default: the frame with most centroids (lowest id on ties)
   bool mean_frame = true;          // report meanFrameOffsets (false: the fixed frame stays zero)
+
+  /// Throws fvp::Error naming the first field out of its range.
+  void validate() const;
 };
+
+inline void RegistrationOptions::validate() const {
+  requireOption("RegistrationOptions", "bound", bound, Range::positive(10));
+  requireOption("RegistrationOptions", "scale", scale, Range::positive(10));
+  if (refine_scale)
+    requireOption("RegistrationOptions", "refine_scale", *refine_scale, Range::positive(10));
+  requireOption("RegistrationOptions", "max_iterations", max_iterations, Range::closed(1, 100000));
+  if (fixed_frame)
+    requireOption("RegistrationOptions", "fixed_frame", *fixed_frame, Range::closed(0, 999999));
+}
 
 struct RegistrationResult {
   std::vector<Eigen::Vector3d> offsets;  // per input frame, camera frame, metres
