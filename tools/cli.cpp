@@ -1,6 +1,9 @@
 #include "cli.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fvp/core/error.hpp>
 #include <iostream>
 #include <limits>
@@ -128,6 +131,23 @@ std::string Args::help() const {
   }
   return out.str();
 }
+
+std::string defaultText(double value) {
+  char text[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(text, sizeof text, "%.*g", precision, value);
+    if (std::strtod(text, nullptr) == value) break;
+  }
+  // %g writes a whole number with more digits than its precision as "1.2e+02".
+  if (std::strchr(text, 'e') && value == std::floor(value) && std::fabs(value) < 1e15)
+    std::snprintf(text, sizeof text, "%.0f", value);
+  return text;
+}
+
+std::string defaultText(int value) { return std::to_string(value); }
+std::string defaultText(unsigned value) { return std::to_string(value); }
+std::string defaultText(std::uint64_t value) { return std::to_string(value); }
+std::string defaultText(bool value) { return value ? "1" : "0"; }
 
 int run(const std::string& program, const std::function<int()>& body) {
   try {

@@ -2,6 +2,7 @@
 // Command-line plumbing shared by the fvp-* tools: options with --help,
 // exit codes (0 ok, 1 bad input, 2 bad usage), and per-folder batch runs.
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <fvp/core/checked_number.hpp>
@@ -66,6 +67,18 @@ class Args {
   std::set<std::string> given_;
   std::vector<std::string> positional_;
 };
+
+/// The default of an option as --help shows it, taken from a default-constructed
+/// options struct so the tools do not repeat the library's defaults as text:
+/// `.option("tau", defaultText(association.tau), ...)`. A double gets the
+/// shortest text that reads back exactly ("0.007", "120", not
+/// "0.0070000000000000001" or "1.2e+02").
+std::string defaultText(double value);
+std::string defaultText(int value);
+std::string defaultText(unsigned value);
+std::string defaultText(std::uint64_t value);
+/// For a flag read as an integer, 0 = false: "1" or "0".
+std::string defaultText(bool value);
 
 /// Runs `check` (an options struct's validate()), turning its fvp::Error into
 /// a UsageError: options that came from flags are bad usage (exit 2).

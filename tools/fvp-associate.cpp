@@ -16,10 +16,13 @@ int main(int argc, char** argv) {
                         "subgraph (minimum cut > n/2, Stoer-Wagner) seen in at least three frames\n"
                         "is one fruitlet (associations.csv). Runs the centroid and registration\n"
                         "steps first when their tables are missing.");
+    const fvp::SizingOptions defaults;
     args.positionals("CAPTURE...", 1, -1, "capture folders")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
-        .option("tau", "0.007", "edge distance threshold, metres")
-        .option("min-views", "3", "smallest cluster kept (nodes, at most one per frame)");
+        .option("tau", fvp::cli::defaultText(defaults.association.tau),
+                "edge distance threshold, metres")
+        .option("min-views", fvp::cli::defaultText(defaults.association.min_cluster),
+                "smallest cluster kept (nodes, at most one per frame)");
     fvp::cli::declareCentroidOptions(args);
     args.parse(argc, argv);
     fvp::SizingOptions options;

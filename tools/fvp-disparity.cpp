@@ -54,21 +54,31 @@ int main(int argc, char** argv) {
     fvp::cli::Args args("fvp-disparity", "CAPTURE... [options]",
                         "Computes disparities/NNNNNN.tiff (32-bit float pixels, 0 = invalid) from\n"
                         "images/left and images/right with OpenCV StereoSGBM.");
+    const fvp::SgbmOptions defaults;
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .option("min-disparity", "auto",
                 "smallest disparity searched (pixels); auto = fx*baseline/max-depth")
         .option("max-depth", "1.0", "farthest depth searched when min-disparity is auto (m)")
-        .option("num-disparities", "320", "disparity range, a multiple of 16")
-        .option("block-size", "3", "matched block size (odd)")
-        .option("p1", "0", "SGBM penalty P1 (0 = 2*channels*block^2)")
-        .option("p2", "0", "SGBM penalty P2 (0 = 5*channels*block^2)")
-        .option("uniqueness", "10", "uniqueness ratio (%)")
-        .option("speckle-window", "100", "speckle filter window (pixels, 0 = off)")
-        .option("speckle-range", "2", "speckle filter disparity range")
-        .option("disp12-max-diff", "1", "left-right consistency tolerance (pixels, -1 = off)")
+        .option("num-disparities", fvp::cli::defaultText(defaults.num_disparities),
+                "disparity range, a multiple of 16")
+        .option("block-size", fvp::cli::defaultText(defaults.block_size),
+                "matched block size (odd)")
+        .option("p1", fvp::cli::defaultText(defaults.p1),
+                "SGBM penalty P1 (0 = 2*channels*block^2)")
+        .option("p2", fvp::cli::defaultText(defaults.p2),
+                "SGBM penalty P2 (0 = 5*channels*block^2)")
+        .option("uniqueness", fvp::cli::defaultText(defaults.uniqueness), "uniqueness ratio (%)")
+        .option("speckle-window", fvp::cli::defaultText(defaults.speckle_window),
+                "speckle filter window (pixels, 0 = off)")
+        .option("speckle-range", fvp::cli::defaultText(defaults.speckle_range),
+                "speckle filter disparity range")
+        .option("disp12-max-diff", fvp::cli::defaultText(defaults.disp12_max_diff),
+                "left-right consistency tolerance (pixels, -1 = off)")
         .option("mode", "sgbm", "sgbm, hh, 3way or hh4")
-        .option("min-brightness", "12", "darker pixels (5x5 mean grey) are invalid (0 = off)")
-        .option("pad-left", "1", "1: pad images so the leftmost columns get disparities too")
+        .option("min-brightness", fvp::cli::defaultText(defaults.min_brightness),
+                "darker pixels (5x5 mean grey) are invalid (0 = off)")
+        .option("pad-left", fvp::cli::defaultText(defaults.pad_left),
+                "1: pad images so the leftmost columns get disparities too")
         .flag("missing-only", "skip frames that already have a disparity map");
     args.parse(argc, argv);
     sgbmOptions(args, fvp::StereoCamera::fieldDefault());  // bad flags: exit 2 before any folder

@@ -74,10 +74,12 @@ int main(int argc, char** argv) {
         "whole) and how often the truth lies within +-2 standard errors. With\n"
         "several captures it also prints the metrics of all matches pooled, as\n"
         "Table I pools its trials.");
+    const fvp::MatchOptions defaults;
     args.positionals("CAPTURE...", 1, -1, "capture folders with sizes.csv")
         .option("truth", "", "ground_truth.yaml for every capture (default: each capture's own)")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
-        .option("gate", "0.01", "largest centre distance of a match, metres")
+        .option("gate", fvp::cli::defaultText(defaults.gate),
+                "largest centre distance of a match, metres")
         .option("pooled", "", "also write the pooled metrics.json and sizes.svg into this folder")
         .flag("list", "also print each true fruitlet with its sized match");
     args.parse(argc, argv);

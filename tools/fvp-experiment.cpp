@@ -127,14 +127,18 @@ int main(int argc, char** argv) {
         "trials.csv, plots/<method>.svg and trials/<method>/<scene>/ capture folders\n"
         "(their images, disparities and masks are dropped unless --keep-frames).\n"
         "presets: paper = 3 topologies x 16 trials, 120 s; quick = 3 topologies x 1 trial.");
+    const ExperimentOptions defaults;
     args.option("preset", "quick", "paper | quick")
         .option("out", "", "results folder (also -o)")
         .option("methods", "", "comma-separated variants (default: all eight of Table I)")
         .option("topologies", "", "comma-separated topologies (default: all three)")
         .option("trials", "", "trials per topology (overrides the preset)")
-        .option("budget", "", "seconds per trial of Table I (default: the preset's, 120)")
-        .option("jobs", "", "trials run at once (default 2)")
-        .option("seed", "2023", "base seed of the scenes")
+        .option("budget", "",
+                "seconds per trial of Table I (default: the preset's, " +
+                    fvp::cli::defaultText(defaults.budget_s) + ")")
+        .option("jobs", "",
+                "trials run at once (default " + fvp::cli::defaultText(defaults.jobs) + ")")
+        .option("seed", fvp::cli::defaultText(defaults.seed), "base seed of the scenes")
         .option("budgets", "",
                 "comma-separated budgets to score too (e.g. 30,60,120,240): each trial runs at "
                 "the largest and is sized on its frames within each; writes curves.csv, "

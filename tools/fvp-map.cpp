@@ -84,14 +84,19 @@ int main(int argc, char** argv) {
         "outside the Attention Region sphere and a fine ROI octree inside it. Writes to MAPDIR\n"
         "(default CAPTURE/map): coarse.bt (standard OctoMap, opens in octovis), coarse.ot,\n"
         "fine.ot (ROI octree), roi.ply (ROI voxel centres) and map.yaml.");
+    const Settings defaults;
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .option("attention", "", "Attention Region file (default: CAPTURE/attention.yaml)")
         .option("out", "", "map folder to write (also -o; only with one CAPTURE)")
         .option("mode", "dual", "dual, single_coarse or single_fine")
-        .option("coarse-resolution", "0.01", "coarse tree voxel (metres)")
-        .option("fine-resolution", "0.003", "fine ROI tree voxel (metres)")
-        .option("max-range", "0.6", "sensor max range (metres; <= 0: unlimited)")
-        .option("stride", "1", "use every N-th pixel in both directions");
+        .option("coarse-resolution", fvp::cli::defaultText(defaults.map.coarse_resolution),
+                "coarse tree voxel (metres)")
+        .option("fine-resolution", fvp::cli::defaultText(defaults.map.fine_resolution),
+                "fine ROI tree voxel (metres)")
+        .option("max-range", fvp::cli::defaultText(defaults.map.max_range),
+                "sensor max range (metres; <= 0: unlimited)")
+        .option("stride", fvp::cli::defaultText(defaults.cloud.stride),
+                "use every N-th pixel in both directions");
     args.parse(argc, argv);
     const Settings s = settings(args);
     if (!s.out.empty() && args.positional().size() > 1)

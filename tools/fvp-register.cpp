@@ -17,9 +17,11 @@ int main(int argc, char** argv) {
                         "solved by Ceres's bounded trust-region method, then refined from that\n"
                         "solution at a narrower scale; the frame with most centroids held fixed,\n"
                         "then reported from the mean frame (zero centroid-weighted mean shift).");
+    const fvp::SizingOptions defaults;
     args.positionals("CAPTURE...", 1, -1, "capture folders (poses, disparities, masks)")
         .option("out", "", "write the tables here (several captures: OUT/<capture name>/)")
-        .option("max-iterations", "200", "trust-region iterations")
+        .option("max-iterations", fvp::cli::defaultText(defaults.registration.max_iterations),
+                "trust-region iterations")
         .flag("redo", "recompute centroids.csv even when it exists");
     fvp::cli::declareRegistrationOptions(args);
     fvp::cli::declareCentroidOptions(args);

@@ -2,7 +2,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fvp/core/error.hpp>
-#include <fvp/io/csv.hpp>
 #include <fvp/robot/workspace_tree.hpp>
 #include <fvp/sim/scene.hpp>
 #include <fvp/sim/sim_session.hpp>
@@ -81,31 +80,40 @@ int main(int argc, char** argv) {
         "(images/left, disparities, masks, poses, camera_info), ground_truth.yaml,\n"
         "attention.yaml, the maps (coarse.bt, coarse.ot, fine.ot, roi.ply, map.yaml), run.csv\n"
         "(one row per step), planner.yaml and session.yaml.");
+    const fvp::SessionConfig defaults;
+    const fvp::FixedCosts& costs = defaults.fixed_costs;
     args.option("scene", "", "scene file (fvp-sim-scene)")
         .option("planner", "fvp", "planner variant name or config file")
         .option("out", "", "capture folder to write (also -o); must not hold frames")
-        .option("budget", "120", "time budget, seconds")
-        .option("seed", "0", "seed of the planner, motion planner, wind and noise")
+        .option("budget", fvp::cli::defaultText(defaults.budget_s), "time budget, seconds")
+        .option("seed", fvp::cli::defaultText(defaults.seed),
+                "seed of the planner, motion planner, wind and noise")
         .option("compute-time", "measured", "measured | fixed (constants per compute phase)")
-        .option("fixed-costs", "0.05,0.5,0.3,0.2",
+        .option("fixed-costs",
+                fvp::cli::defaultText(costs.sampling) + "," + fvp::cli::defaultText(costs.gain) +
+                    "," + fvp::cli::defaultText(costs.motion) + "," +
+                    fvp::cli::defaultText(costs.map_update),
                 "with --compute-time fixed: seconds per sampling round, IG round, motion "
                 "attempt, map update")
-        .option("capture-latency", fvp::formatNumber(fvp::SessionConfig{}.capture_latency_s),
+        .option("capture-latency", fvp::cli::defaultText(defaults.capture_latency_s),
                 "seconds charged per capture (calibrated: docs/design.md#capture-latency)")
         .option("joint-limits", "",
                 "MoveIt joint_limits.yaml timing the robot's trajectories (default: the one "
                 "beside the URDF, data/robots/joint_limits.yaml)")
-        .option("disparity-margin", "0.01",
+        .option("disparity-margin", fvp::cli::defaultText(defaults.disparity_margin),
                 "after the initial view, match stereo only in the image box of the Attention "
                 "Region grown by this (metres) and within the map range; -1: whole frames")
         .option("scale", "1", "image scale relative to the 1440x1080 field camera")
-        .option("stride", "6", "integrate every N-th pixel of each disparity into the map")
+        .option("stride", fvp::cli::defaultText(defaults.cloud_stride),
+                "integrate every N-th pixel of each disparity into the map")
         .option("workspace", "",
                 "workspace tree .bt (fvp-workspace); built and saved there when missing; "
                 "default: built in memory")
-        .option("workspace-samples", "400000", "samples when building the workspace tree")
-        .option("motion-time", "1", "OMPL time limit per motion-planning attempt, seconds")
-        .option("threads", "2", "IG threads (0 = all cores)")
+        .option("workspace-samples", fvp::cli::defaultText(defaults.workspace_samples),
+                "samples when building the workspace tree")
+        .option("motion-time", fvp::cli::defaultText(defaults.motion.time_limit),
+                "OMPL time limit per motion-planning attempt, seconds")
+        .option("threads", fvp::cli::defaultText(defaults.threads), "IG threads (0 = all cores)")
         .flag("no-wind", "clusters stay at rest")
         .flag("no-noise", "noise-free images")
         .flag("right-images", "also write images/right")

@@ -63,12 +63,18 @@ int main(int argc, char** argv) {
         "attention.yaml's sphere when present), moved 2r/3 back along its viewing ray to the\n"
         "fruitlet's centre. On real data put the detector's masks in masks/ and run with\n"
         "--centroids-only.");
+    const fvp::SegmentationOptions defaults;
     args.positionals("CAPTURE", 1, -1, "capture folders")
-        .option("hsv-threshold", "0.15", "max HSV distance to a palette colour")
-        .option("value-weight", "0.25", "weight of brightness in the HSV distance")
-        .option("eps", "0.01", "DBSCAN neighbourhood radius (metres)")
-        .option("min-samples", "20", "DBSCAN core point threshold")
-        .option("min-pixels", "100", "smallest mask kept (pixels)")
+        .option("hsv-threshold", fvp::cli::defaultText(defaults.hsv_threshold),
+                "max HSV distance to a palette colour")
+        .option("value-weight", fvp::cli::defaultText(defaults.value_weight),
+                "weight of brightness in the HSV distance")
+        .option("eps", fvp::cli::defaultText(defaults.dbscan_eps),
+                "DBSCAN neighbourhood radius (metres)")
+        .option("min-samples", fvp::cli::defaultText(defaults.dbscan_min_samples),
+                "DBSCAN core point threshold")
+        .option("min-pixels", fvp::cli::defaultText(defaults.min_mask_pixels),
+                "smallest mask kept (pixels)")
         .flag("centroids", "also write centroids.csv")
         .flag("centroids-only", "only write centroids.csv, from the existing masks/");
     fvp::cli::declareCentroidOptions(args);

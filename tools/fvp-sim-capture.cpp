@@ -24,16 +24,18 @@ int main(int argc, char** argv) {
         "truth/instances/NNNNNN.png (16-bit, fruitlet id + 1, 0 = none) with the legend\n"
         "truth/instances.yaml, and truth/wind.yaml (per-frame cluster offsets).\n"
         "Wind (clusters displaced 3-5 mm, up to 1 cm) and image noise are on by default.");
+    const fvp::sim::CaptureOptions defaults;
     args.option("scene", "", "scene file (fvp-sim-scene)")
         .option("poses", "", "pose list: poses: [{translation, quaternion}, ...] (left camera)")
         .option("out", "", "capture folder to write (also -o)")
         .flag("truth", "also write exact depth, disparity and instance images")
         .flag("no-wind", "clusters stay at rest")
         .flag("no-noise", "noise-free images")
-        .option("seed", "0", "seed of wind and noise")
+        .option("seed", fvp::cli::defaultText(defaults.seed), "seed of wind and noise")
         .option("session-seed", "",
                 "render as fvp-run --seed N renders its frames (instead of --seed)")
-        .option("first-frame", "0", "id of the first frame; earlier frames in CAPTURE stay")
+        .option("first-frame", fvp::cli::defaultText(defaults.first_frame),
+                "id of the first frame; earlier frames in CAPTURE stay")
         .option("frontal", "",
                 "instead of --poses: one view this far (m) in front of the target cluster")
         .option("robot-base", "",
@@ -42,7 +44,8 @@ int main(int argc, char** argv) {
         .flag("preview", "also write preview/NNNNNN.png: left image with fruitlet outlines")
         .flag("overwrite", "replace the frames of an existing capture folder")
         .option("scale", "1", "image scale relative to the 1440x1080 field camera")
-        .option("threads", "0", "render threads (0 = all cores)");
+        .option("threads", fvp::cli::defaultText(defaults.render.threads),
+                "render threads (0 = all cores)");
     args.parse(argc, argv);
     for (const char* required : {"scene", "out"})
       if (!args.has(required) || args.get(required).empty())

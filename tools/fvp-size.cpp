@@ -54,23 +54,31 @@ int main(int argc, char** argv) {
                         "Runs the centroid, registration and association steps first when their\n"
                         "tables are missing (or always, with --redo). A folder without masks (a\n"
                         "finished fvp-experiment trial) is sized from its ellipses.csv.");
+    const fvp::SizingOptions defaults;
+    const fvp::EllipseOptions& ellipse = defaults.ellipse;
+    const fvp::FinalSizeOptions& final_size = defaults.final_size;
     args.positionals("CAPTURE...", 1, -1, "capture folders")
         .option("out", "", "read/write the tables here (several captures: OUT/<capture name>/)")
         .option("disparity", "median", "disparity of a mask: median or max")
         .option("final", "largest", "size of a fruitlet over its views: largest or median")
-        .option("min-pixels", "5", "smallest mask sized, pixels")
-        .option("edge-px", "0.3", "added to both ellipse axes: the pixel-centre hull's inward bias")
-        .option("min-fill", "0.9",
+        .option("min-pixels", fvp::cli::defaultText(ellipse.min_pixels),
+                "smallest mask sized, pixels")
+        .option("edge-px", fvp::cli::defaultText(ellipse.edge_px),
+                "added to both ellipse axes: the pixel-centre hull's inward bias")
+        .option("min-fill", fvp::cli::defaultText(final_size.min_fill),
                 "views whose mask fills less of its ellipse do not set the size (0: off)")
-        .option("min-aspect", "0.8",
+        .option("min-aspect", fvp::cli::defaultText(final_size.min_aspect),
                 "views whose ellipse is flatter (minor / major) do not set the size (0: off)")
-        .option("outlier-mads", "3",
+        .option("outlier-mads", fvp::cli::defaultText(final_size.outlier_mads),
                 "whole views this many scaled MADs from the median do not set the size (0: off)")
-        .option("outlier-floor", "0.05", "whole views within this share of the median always agree")
-        .option("partial-views", "3",
+        .option("outlier-floor", fvp::cli::defaultText(final_size.outlier_floor),
+                "whole views within this share of the median always agree")
+        .option("partial-views", fvp::cli::defaultText(final_size.partial_views),
                 "a fruitlet never seen whole: largest of its best partial fits (0: not sized)")
-        .option("tau", "0.007", "association: edge distance threshold, metres")
-        .option("min-views", "3", "association: smallest cluster kept")
+        .option("tau", fvp::cli::defaultText(defaults.association.tau),
+                "association: edge distance threshold, metres")
+        .option("min-views", fvp::cli::defaultText(defaults.association.min_cluster),
+                "association: smallest cluster kept")
         .flag("redo", "recompute every earlier step even when its table exists");
     fvp::cli::declareRegistrationOptions(args, "registration: ");
     fvp::cli::declareCentroidOptions(args);

@@ -5,7 +5,6 @@
 #include <fvp/core/checked_number.hpp>
 #include <fvp/core/error.hpp>
 #include <fvp/core/yaml.hpp>
-#include <fvp/io/csv.hpp>
 #include <fvp/io/pose_io.hpp>
 #include <fvp/planning/folder_step.hpp>
 #include <iostream>
@@ -98,20 +97,21 @@ int main(int argc, char** argv) {
         "integrated, or two new frames.");
     args.positionals("CAPTURE", 1, 1, "the capture folder the robot writes")
         .option("planner", "fvp", "planner variant name or config file")
-        .option("budget", fvp::formatNumber(defaults.budget_s), "time budget, seconds")
-        .option("seed", std::to_string(defaults.seed), "seed of the planner and motion planner")
+        .option("budget", fvp::cli::defaultText(defaults.budget_s), "time budget, seconds")
+        .option("seed", fvp::cli::defaultText(defaults.seed),
+                "seed of the planner and motion planner")
         .option("compute-time", fvp::computeTimeName(defaults.compute_time), "measured | fixed")
-        .option("capture-latency", fvp::formatNumber(defaults.capture_latency_s),
+        .option("capture-latency", fvp::cli::defaultText(defaults.capture_latency_s),
                 "seconds charged per capture")
         .option("workspace", "", "workspace tree .bt (default: data/robots/workspace.bt)")
         .option("joint-limits", "", "MoveIt joint_limits.yaml (default: beside the URDF)")
         .option("urdf", "", "robot URDF (default: data/robots/ur5_slider.urdf)")
         .option("base", "", "robot base pose YAML, world <- slider base (default: identity)")
-        .option("stride", std::to_string(defaults.cloud_stride),
+        .option("stride", fvp::cli::defaultText(defaults.cloud_stride),
                 "integrate every N-th pixel of each disparity")
-        .option("disparity-margin", fvp::formatNumber(defaults.disparity_margin),
+        .option("disparity-margin", fvp::cli::defaultText(defaults.disparity_margin),
                 "match stereo only near the Attention Region (metres); -1: whole frames")
-        .option("threads", std::to_string(defaults.threads), "IG threads (0 = all cores)");
+        .option("threads", fvp::cli::defaultText(defaults.threads), "IG threads (0 = all cores)");
     args.parse(argc, argv);
     const fs::path capture = args.positional().front();
     if (!fs::is_directory(capture)) throw fvp::Error(capture, "is not a folder");

@@ -70,17 +70,26 @@ int main(int argc, char** argv) {
         "reach every cluster fruitlet plus --margin, else shrunk to keep other fruitlets --margin\n"
         "outside, never below --min-radius). No tag, or no cluster near it: exit 1, nothing\n"
         "written.");
+    const fvp::TargetOptions defaults;
     args.positionals("CAPTURE", 1, -1, "capture folders")
         .option("frame", "0", "frame id to use")
         .option("tag-family", "tag36h11", "AprilTag family")
-        .option("tag-size", "0.02795", "tag edge length (black border, metres)")
-        .option("tag-id", "-1", "tag id to use (-1 = the strongest detection)")
-        .option("resolution", "0.004", "density grid cell (metres)")
-        .option("sigma", "0.02", "density Gaussian standard deviation (metres)")
-        .option("radius", "0.06", "default Attention Region radius (metres)")
-        .option("min-radius", "0.05", "smallest Attention Region radius (metres)")
-        .option("margin", "0.01", "clearance between sphere and fruitlet centres (metres)")
-        .option("max-tag-distance", "0.15", "farthest a cluster centre may be from the tag (m)")
+        .option("tag-size", fvp::cli::defaultText(defaults.tag.size_m),
+                "tag edge length (black border, metres)")
+        .option("tag-id", fvp::cli::defaultText(defaults.tag_id),
+                "tag id to use (-1 = the strongest detection)")
+        .option("resolution", fvp::cli::defaultText(defaults.density.resolution),
+                "density grid cell (metres)")
+        .option("sigma", fvp::cli::defaultText(defaults.density.sigma),
+                "density Gaussian standard deviation (metres)")
+        .option("radius", fvp::cli::defaultText(defaults.sphere.default_radius),
+                "default Attention Region radius (metres)")
+        .option("min-radius", fvp::cli::defaultText(defaults.sphere.min_radius),
+                "smallest Attention Region radius (metres)")
+        .option("margin", fvp::cli::defaultText(defaults.sphere.margin),
+                "clearance between sphere and fruitlet centres (metres)")
+        .option("max-tag-distance", fvp::cli::defaultText(defaults.max_tag_distance),
+                "farthest a cluster centre may be from the tag (m)")
         .option("preview", "", "write a preview PNG to this file");
     args.parse(argc, argv);
     const fvp::TargetOptions options = targetOptions(args);

@@ -20,12 +20,15 @@ int run(int argc, char** argv) {
                       "each camera position (left optical frame) in an octree, in the robot's\n"
                       "base (slider base) frame. The same seed gives the same tree for any\n"
                       "number of threads.");
+  const fvp::WorkspaceOptions defaults;
   args.option("urdf", "", "robot URDF (e.g. data/robots/ur5_slider.urdf)")
       .option("output", "", "output workspace tree, OctoMap binary .bt (also -o)")
-      .option("samples", "10000000", "joint configurations to sample (at most 10^9)")
-      .option("resolution", "0.02", "voxel edge, metres, in [0.001, 1]")
-      .option("seed", "0", "random seed")
-      .option("threads", "0", "worker threads (0 = all cores)")
+      .option("samples", fvp::cli::defaultText(defaults.samples),
+              "joint configurations to sample (at most 10^9)")
+      .option("resolution", fvp::cli::defaultText(defaults.resolution),
+              "voxel edge, metres, in [0.001, 1]")
+      .option("seed", fvp::cli::defaultText(defaults.seed), "random seed")
+      .option("threads", fvp::cli::defaultText(defaults.threads), "worker threads (0 = all cores)")
       .flag("quiet", "no progress line");
   args.parse(argc, argv);
 

@@ -12,8 +12,11 @@ namespace fvp::cli {
 /// Declares --bound, --scale, --refine-scale, --no-refine and --fixed-frame; `topic`
 /// prefixes their help ("registration: " where a tool has other stages).
 inline Args& declareRegistrationOptions(Args& args, const std::string& topic = "") {
-  return args.option("bound", "0.01", topic + "largest offset component, metres")
-      .option("scale", "0.007", topic + "arctan loss scale on the distance, metres")
+  const RegistrationOptions defaults;
+  return args
+      .option("bound", defaultText(defaults.bound), topic + "largest offset component, metres")
+      .option("scale", defaultText(defaults.scale),
+              topic + "arctan loss scale on the distance, metres")
       .option("refine-scale", "auto",
               topic +
                   "scale of the second, narrower stage, metres (auto: 3x the median "
