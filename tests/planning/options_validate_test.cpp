@@ -14,19 +14,12 @@
 #include <limits>
 #include <string>
 
+#include "../common/expect_refused.hpp"
+
 namespace fvp {
 namespace {
 
-template <class Options, class Set>
-void expectRefused(Options options, Set&& set, const std::string& field) {
-  set(options);
-  try {
-    options.validate();
-    ADD_FAILURE() << field << " out of range was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
+using test::expectRefused;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
