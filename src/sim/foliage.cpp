@@ -159,10 +159,8 @@ void addShootLeaves(TreeDraft& tree, const Branch& b) {
   for (int i = 0; i < params.extra_shoots; ++i) {
     const auto [p, d] = along(b, tree.rng.uniform(0.3, 0.8));
     const Vector3d dir = (d + tree.rng.unitVector() * 0.8 + 0.5 * kUp).normalized();
-    const std::size_t before = tree.branches.size();
-    grow(tree, p, dir, tree.rng.uniform(0.12, 0.25), 0.003, 0.0015, 3, 0.2, 0.05, false);
-    const Branch shoot = tree.branches.back();
-    tree.branches.resize(before);
+    const Branch shoot =
+        grow(tree.rng, p, dir, tree.rng.uniform(0.12, 0.25), 0.003, 0.0015, 3, 0.2, 0.05, false);
     addSegments(tree, shoot);
     leavesAlong(shoot, 0.03);
   }

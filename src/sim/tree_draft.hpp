@@ -86,9 +86,9 @@ inline Eigen::Vector3d quantize(const Eigen::Vector3d& v) {
 
 // tree_skeleton.cpp: the topology's leaders and laterals, as segments.
 void growSkeleton(TreeDraft& tree);
-// A wobbly, drooping polyline of `n` segments from `start` along `dir`, kept in d.branches.
-Branch grow(TreeDraft& tree, const Eigen::Vector3d& start, Eigen::Vector3d dir, double length,
-            double r0, double r1, int n, double wobble, double droop, bool lateral);
+// A wobbly, drooping polyline of `n` segments from `start` along `dir`.
+Branch grow(Rng& rng, const Eigen::Vector3d& start, Eigen::Vector3d dir, double length, double r0,
+            double r1, int n, double wobble, double droop, bool lateral);
 void addSegments(TreeDraft& tree, const Branch& b);
 // A point and direction at arc fraction u of a branch.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> along(const Branch& b, double u,

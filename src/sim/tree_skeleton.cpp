@@ -9,6 +9,13 @@ using Eigen::Vector3d;
 
 namespace {
 
+// Keeps a grown branch in the tree, and returns a copy: later growth may move
+// the tree's branches, so no reference into them is held.
+Branch keep(TreeDraft& tree, Branch b) {
+  tree.branches.push_back(b);
+  return b;
+}
+
 // Horizontal direction at azimuth `phi`, squeezed across the row (y) as in
 // a fruiting wall, rising by `elevation`.
 Vector3d lateralDirection(double phi, double elevation) {
@@ -27,12 +34,14 @@ void addLaterals(TreeDraft& tree, const Branch& leader, int count, double from, 
     const double len = (length_base + (length_top - length_base) * (u - from) / (to - from)) *
                        tree.rng.uniform(0.8, 1.2);
     const Vector3d dir = lateralDirection(phi, tree.rng.uniform(-0.1, 0.35));
-    grow(tree, p, dir, len, std::min(radius, 0.7 * r_leader), 0.003, 5, 0.15, 0.06, true);
+    keep(tree,
+         grow(tree.rng, p, dir, len, std::min(radius, 0.7 * r_leader), 0.003, 5, 0.15, 0.06, true));
   }
 }
 
 void buildSpindle(TreeDraft& tree) {
-  const Branch leader = grow(tree, {0, 0, 0}, kUp, 2.6, 0.035, 0.008, 13, 0.04, 0.0, false);
+  const Branch leader =
+      keep(tree, grow(tree.rng, {0, 0, 0}, kUp, 2.6, 0.035, 0.008, 13, 0.04, 0.0, false));
   addLaterals(tree, leader, static_cast<int>(tree.rng.integer(15, 20)), 0.22, 0.9, 0.55, 0.3,
               0.012);
 }
@@ -47,12 +56,14 @@ void addSecondaries(TreeDraft& tree, const Branch& scaffold) {
     const Vector3d sideways = d.cross(kUp).normalized() * side;
     side = -side;
     const Vector3d dir = (0.6 * d + 0.8 * sideways + 0.2 * kUp).normalized();
-    grow(tree, p, dir, tree.rng.uniform(0.18, 0.32), 0.008, 0.003, 4, 0.15, 0.08, true);
+    keep(tree,
+         grow(tree.rng, p, dir, tree.rng.uniform(0.18, 0.32), 0.008, 0.003, 4, 0.15, 0.08, true));
   }
 }
 
 void buildCentralLeader(TreeDraft& tree) {
-  const Branch leader = grow(tree, {0, 0, 0}, kUp, 2.3, 0.045, 0.008, 12, 0.03, 0.0, false);
+  const Branch leader =
+      keep(tree, grow(tree.rng, {0, 0, 0}, kUp, 2.3, 0.045, 0.008, 12, 0.03, 0.0, false));
   const double tiers[3] = {0.32, 0.52, 0.72};
   const double lengths[3] = {0.85, 0.7, 0.5};
   for (int t = 0; t < 3; ++t) {
@@ -62,8 +73,9 @@ void buildCentralLeader(TreeDraft& tree) {
       const double phi = phi0 + 2 * kPi * s / scaffolds + tree.rng.uniform(-0.3, 0.3);
       const auto [p, d] = along(leader, tiers[t] + tree.rng.uniform(-0.03, 0.03));
       const Vector3d dir = lateralDirection(phi, tree.rng.uniform(0.5, 0.75));
-      const Branch scaffold = grow(tree, p, dir, lengths[t] * tree.rng.uniform(0.85, 1.15), 0.022,
-                                   0.006, 6, 0.08, 0.12, true);
+      const Branch scaffold =
+          keep(tree, grow(tree.rng, p, dir, lengths[t] * tree.rng.uniform(0.85, 1.15), 0.022, 0.006,
+                          6, 0.08, 0.12, true));
       addSecondaries(tree, scaffold);
     }
   }
@@ -71,11 +83,12 @@ void buildCentralLeader(TreeDraft& tree) {
 }
 
 void buildBiAxis(TreeDraft& tree) {
-  const Branch trunk = grow(tree, {0, 0, 0}, kUp, 0.5, 0.04, 0.03, 3, 0.02, 0.0, false);
+  const Branch trunk =
+      keep(tree, grow(tree.rng, {0, 0, 0}, kUp, 0.5, 0.04, 0.03, 3, 0.02, 0.0, false));
   for (int side : {-1, 1}) {
     const Vector3d dir(side * 0.2, tree.rng.uniform(-0.03, 0.03), 1.0);
-    const Branch leader =
-        grow(tree, trunk.points.back(), dir.normalized(), 1.9, 0.028, 0.007, 10, 0.04, 0.0, false);
+    const Branch leader = keep(tree, grow(tree.rng, trunk.points.back(), dir.normalized(), 1.9,
+                                          0.028, 0.007, 10, 0.04, 0.0, false));
     addLaterals(tree, leader, static_cast<int>(tree.rng.integer(10, 13)), 0.08, 0.92, 0.45, 0.25,
                 0.01);
   }
@@ -83,20 +96,18 @@ void buildBiAxis(TreeDraft& tree) {
 
 }  // namespace
 
-// A wobbly, drooping polyline of `n` segments from `start` along `dir`.
-Branch grow(TreeDraft& tree, const Vector3d& start, Vector3d dir, double length, double r0,
-            double r1, int n, double wobble, double droop, bool lateral) {
+Branch grow(Rng& rng, const Vector3d& start, Vector3d dir, double length, double r0, double r1,
+            int n, double wobble, double droop, bool lateral) {
   Branch b;
   b.lateral = lateral;
   b.points.push_back(start);
   b.radii.push_back(r0);
   const double step = length / n;
   for (int i = 1; i <= n; ++i) {
-    dir = (dir + wobble * tree.rng.unitVector() - droop * kUp).normalized();
+    dir = (dir + wobble * rng.unitVector() - droop * kUp).normalized();
     b.points.push_back(b.points.back() + step * dir);
     b.radii.push_back(r0 + (r1 - r0) * double(i) / n);
   }
-  tree.branches.push_back(b);
   return b;
 }
 
