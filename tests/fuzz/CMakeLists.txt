@@ -18,7 +18,8 @@ foreach(reader IN ITEMS camera_info pose pose_list attention ground_truth scene 
   set(call_ground_truth fvp::readGroundTruth)
   set(call_scene fvp::sim::readScene)
   set(call_planner_config fvp::loadPlannerConfig)
-  fvp_add_fuzzer(fuzz_${reader} fuzz_yaml_formats.cpp LIBS fvp::planning
+  # fvp::sim for readScene: the planning library does not link the simulator.
+  fvp_add_fuzzer(fuzz_${reader} fuzz_yaml_formats.cpp LIBS fvp::planning fvp::sim
     DEFINES "FVP_FUZZ_READER=${call_${reader}}")
 endforeach()
 fvp_add_fuzzer(fuzz_tables fuzz_tables.cpp LIBS fvp::planning)
