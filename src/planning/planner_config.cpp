@@ -29,6 +29,15 @@ void requirePositive(double value, const char* key, const std::filesystem::path&
   if (!(value > 0)) throw Error(what, std::string("'") + key + "' must be positive");
 }
 
+// A section of the config: absent, empty, or a mapping (a scalar or a list
+// there is an error naming the key, not a yaml-cpp exception).
+YAML::Node section(const YAML::Node& root, const char* key, const std::filesystem::path& what) {
+  const YAML::Node node = root[key];
+  if (node && !node.IsNull() && !node.IsMap())
+    throw Error(what, std::string("'") + key + "' must be a mapping of keys to values");
+  return node;
+}
+
 void readMap(const YAML::Node& node, MapConfig& map, const std::filesystem::path& what) {
   if (!node) return;
   if (node["mode"]) {
@@ -105,17 +114,18 @@ PlannerConfig fromNode(const YAML::Node& root, const std::filesystem::path& what
   } catch (const Error& e) {
     throw Error(what, e.problem());
   }
-  readMap(root["map"], c.map, what);
-  readSampling(root["sampling"], c.sampling, what);
-  readGain(root["gain"], c.gain, what);
-  if (const YAML::Node u = root["utility"]) {
+  readMap(section(root, "map", what), c.map, what);
+  readSampling(section(root, "sampling", what), c.sampling, what);
+  readGain(section(root, "gain", what), c.gain, what);
+  if (const YAML::Node u = section(root, "utility", what)) {
     read(u, "alpha", c.alpha, Range::closed(0, 1e6), what);
     read(u, "threshold", c.threshold, Range::finite(), what);
   }
-  if (const YAML::Node m = root["motion"]) read(m, "max_attempts", c.max_attempts, kCount, what);
-  if (root["whole_view"] && c.gain_kind != GainKind::WholeView)
+  if (const YAML::Node m = section(root, "motion", what))
+    read(m, "max_attempts", c.max_attempts, kCount, what);
+  if (section(root, "whole_view", what) && c.gain_kind != GainKind::WholeView)
     throw Error(what, "'whole_view' needs information_gain: whole_view");
-  readWholeView(root["whole_view"], c.whole_view, what);
+  readWholeView(section(root, "whole_view", what), c.whole_view, what);
   c.whole_view.visibility.max_range = c.gain.max_range;
   if (c.max_attempts < 1) throw Error(what, "'max_attempts' must be >= 1");
   const bool roi = c.sampler == SamplerKind::RoiFibonacci || c.sampler == SamplerKind::RoiRandom;
@@ -184,7 +194,7 @@ GainKind parseGain(const std::string& name) {
 }
 
 PlannerConfig loadPlannerConfig(const std::filesystem::path& file) {
-  return fromNode(loadYamlFile(file), file);
+  return withFile(file, [&] { return fromNode(loadYamlFile(file), file); });
 }
 
 PlannerConfig parsePlannerConfig(const std::string& yaml, const std::filesystem::path& what) {
@@ -194,7 +204,7 @@ PlannerConfig parsePlannerConfig(const std::string& yaml, const std::filesystem:
   } catch (const YAML::Exception& e) {
     throw Error(what, std::string("invalid YAML: ") + e.what());
   }
-  return fromNode(root, what);
+  return withFile(what, [&] { return fromNode(root, what); });
 }
 
 std::string plannerConfigToYaml(const PlannerConfig& c) {

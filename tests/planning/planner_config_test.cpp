@@ -144,3 +144,21 @@ TEST(PlannerConfig, UnknownNameOrMissingPath) {
 }
 
 }  // namespace
+
+// Found by fuzz_planner_config: a section that is a scalar or a list made
+// yaml-cpp throw its own exception, which named no file.
+TEST(PlannerConfig, ASectionThatIsNotAMappingIsAnErrorNamingIt) {
+  for (const std::string section : {"map", "sampling", "gain", "utility", "motion"}) {
+    for (const std::string value : {"mo", "[1, 2]"}) {
+      const std::string yaml = "name: x\nsampler: roi_fibonacci\ninformation_gain: attention\n" +
+                               section + ": " + value + "\n";
+      try {
+        fvp::parsePlannerConfig(yaml, "bad.yaml");
+        ADD_FAILURE() << section << ": " << value << " was accepted";
+      } catch (const fvp::Error& e) {
+        EXPECT_EQ(e.path(), "bad.yaml");
+        EXPECT_NE(e.problem().find("'" + section + "'"), std::string::npos) << e.what();
+      }
+    }
+  }
+}

@@ -1,0 +1,5 @@
+name: x
+sampler: roi_fibonacci
+information_gain: attention
+map:
+  mo
