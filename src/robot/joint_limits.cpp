@@ -54,7 +54,9 @@ JointLimits fromNode(const YAML::Node& root, const std::filesystem::path& file) 
   limits.velocity_scaling = scaling(root, "default_velocity_scaling_factor", file);
   limits.acceleration_scaling = scaling(root, "default_acceleration_scaling_factor", file);
   for (const auto& entry : joints) {
-    const std::string name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      throw Error(file, "key 'joint_limits' must map joint names to their limits");
+    const std::string name = entry.first.Scalar();
     limits.joints[name] = readJoint(entry.second, name, file);
   }
   return limits;
@@ -63,7 +65,7 @@ JointLimits fromNode(const YAML::Node& root, const std::filesystem::path& file) 
 }  // namespace
 
 JointLimits JointLimits::load(const std::filesystem::path& file) {
-  return fromNode(loadYamlFile(file), file);
+  return withFile(file, [&] { return fromNode(loadYamlFile(file), file); });
 }
 
 JointLimits JointLimits::parse(const std::string& yaml, const std::filesystem::path& what) {
@@ -73,7 +75,7 @@ JointLimits JointLimits::parse(const std::string& yaml, const std::filesystem::p
   } catch (const YAML::Exception& e) {
     throw Error(what, std::string("invalid YAML: ") + e.msg);
   }
-  return fromNode(root, what);
+  return withFile(what, [&] { return fromNode(root, what); });
 }
 
 void JointLimits::applyTo(RobotModel& model) const {

@@ -144,3 +144,18 @@ TEST(JointLimits, MissingFileIsNamed) {
 }
 
 }  // namespace
+
+// Found by fuzz_joint_limits: a joint name that is itself a mapping made
+// yaml-cpp throw its own conversion error, which named no file.
+TEST(JointLimits, AJointNameThatIsNotAStringIsAnErrorNamingTheFile) {
+  const std::string yaml =
+      "joint_limits:\n  ? {a: 1}\n  : {has_velocity_limits: true, max_velocity: 1,\n"
+      "     has_acceleration_limits: true, max_acceleration: 1}\n";
+  try {
+    fvp::JointLimits::parse(yaml, "limits.yaml");
+    ADD_FAILURE() << "a mapping as a joint name was accepted";
+  } catch (const fvp::Error& e) {
+    EXPECT_EQ(e.path(), "limits.yaml");
+    EXPECT_NE(e.problem().find("joint names"), std::string::npos) << e.what();
+  }
+}
