@@ -121,7 +121,6 @@ std::vector<TagDetection> detectTags(const cv::Mat& image, const StereoCamera& c
                                      const Pose& camera_pose, const TagOptions& options) {
   options.validate();
   if (image.empty() || image.depth() != CV_8U) throw Error("AprilTag: image must be 8-bit");
-  if (!(options.size_m > 0)) throw Error("AprilTag: tag size must be positive");
   cv::Mat grey;
   if (image.channels() == 3)
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);

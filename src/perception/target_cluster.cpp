@@ -115,8 +115,6 @@ std::string metres(double value) {
 DensityClusters densityClusters(const std::vector<Eigen::Vector3d>& points,
                                 const DensityOptions& options) {
   options.validate();
-  if (!(options.resolution > 0) || !(options.sigma > 0))
-    throw Error("density map: resolution and sigma must be positive");
   DensityClusters clusters;
   if (points.empty()) return clusters;
   const DensityGrid grid(points, options);

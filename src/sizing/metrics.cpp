@@ -10,7 +10,6 @@ namespace fvp {
 Evaluation evaluateSizes(const std::vector<SizeRow>& sizes, const GroundTruth& truth,
                          const MatchOptions& options) {
   options.validate();
-  if (!(options.gate > 0)) throw Error("metrics: the match gate must be > 0");
   const std::vector<FruitletTruth>& fruitlets = truth.fruitlets;
   Evaluation evaluation;
   evaluation.ground_truth = static_cast<int>(fruitlets.size());
