@@ -98,6 +98,8 @@ void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesy
   read(node, "unknown_free_path", w.visibility.unknown_free_path, Range::positive(1e6), what);
   read(node, "min_views", w.min_views, Range::closed(0, 1000), what);
   read(node, "view_gain", w.view_gain, Range::closed(0, 1e6), what);
+  read(node, "detect_pixels", w.detect_pixels, Range::closed(0, 1e8), what);
+  read(node, "region_points", w.region_points, Range::closed(0, 100000), what);
   read(node, "surface_samples", w.visibility.surface_samples, Range::closed(1, 4096), what);
   read(node, "exclusion_margin", w.visibility.exclusion_margin, Range::closed(0, 0.1), what);
 }
@@ -256,6 +258,8 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
     out << YAML::Key << "unknown_free_path" << YAML::Value << w.visibility.unknown_free_path;
     out << YAML::Key << "min_views" << YAML::Value << w.min_views;
     out << YAML::Key << "view_gain" << YAML::Value << w.view_gain;
+    out << YAML::Key << "detect_pixels" << YAML::Value << w.detect_pixels;
+    out << YAML::Key << "region_points" << YAML::Value << w.region_points;
     out << YAML::Key << "surface_samples" << YAML::Value << w.visibility.surface_samples;
     out << YAML::Key << "exclusion_margin" << YAML::Value << w.visibility.exclusion_margin;
     out << YAML::EndMap;

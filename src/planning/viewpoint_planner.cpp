@@ -60,7 +60,13 @@ void ViewpointPlanner::addFruitletViews(const WholeViewInputs& whole,
   around.max_targets = std::numeric_limits<int>::max();  // every fruitlet not yet seen whole
   const std::vector<Eigen::Vector3d> fruitlets =
       unfinishedFruitlets(whole.tracks, config_.whole_view);
-  for (Candidate& c : sampleFibonacciAroundTargets(fruitlets, around, robot_side_, rng_)) {
+  std::vector<Candidate> added = sampleFibonacciAroundTargets(fruitlets, around, robot_side_, rng_);
+  if (config_.whole_view.region_points > 0) {
+    around.fallback_points = config_.whole_view.region_points;
+    for (Candidate& c : sampleAroundRegion(attention_, around, robot_side_, rng_))
+      added.push_back(std::move(c));
+  }
+  for (Candidate& c : added) {
     c.index = static_cast<int>(candidates.size());
     candidates.push_back(std::move(c));
   }

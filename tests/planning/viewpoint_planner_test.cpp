@@ -147,6 +147,34 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
   EXPECT_EQ(around_hidden, 5);
 }
 
+TEST(ViewpointPlanner, WholeViewRegionPointsAddACapAroundTheAttentionRegion) {
+  const fvp::DualMap map = observedMap();
+  fvp::PlannerConfig config = fvpConfig();
+  config.gain_kind = fvp::GainKind::WholeView;
+  const Eigen::Vector3d side(0, -1, 0);
+  const fvp::Pose current = fvp::lookAt(region().center + 0.4 * side, region().center);
+  fvp::WholeViewInputs whole;
+  whole.tracks = {{{region().center, 0.006}, 1.0, 3}};  // finished: no views of its own
+  const std::size_t without =
+      fvp::ViewpointPlanner(config, region(), side, 7)
+          .propose(map, smallCamera(), current, nullptr, 1, false, whole)
+          .candidates.size();
+  config.whole_view.region_points = 7;
+  const fvp::ProposalRound round = fvp::ViewpointPlanner(config, region(), side, 7)
+                                       .propose(map, smallCamera(), current, nullptr, 1, false, whole);
+  ASSERT_EQ(round.candidates.size(), without + 7);
+  int on_cap = 0;
+  for (const fvp::Candidate& c : round.candidates) {
+    if (c.target != region().center) continue;
+    ++on_cap;
+    // At the sensor distance, within the cap's half angle of the robot side.
+    EXPECT_NEAR((c.position() - region().center).norm(), config.sampling.sensor_distance, 1e-9);
+    EXPECT_LE(std::acos((c.position() - region().center).normalized().dot(side)),
+              config.sampling.cap_half_angle + 1e-9);
+  }
+  EXPECT_EQ(on_cap, 7);
+}
+
 /// EDS with the paper's six views, facing -y.
 fvp::ViewpointPlanner sixViewEds() {
   fvp::PlannerConfig config;

@@ -15,7 +15,11 @@
 // smaller clusters), which a whole view alone does not buy: with 4 frames in
 // 60 s a planner that seeks each fruitlet's whole view from its own side
 // leaves the others in too few frames. So a fruitlet seen in fewer frames
-// adds view_gain * v_i(c) as well.
+// adds view_gain * d_i(c) as well, d_i the share of a detection c buys. A
+// detection needs a mask of some pixels, not a whole view: with
+// detect_pixels set, d_i = min(1, predicted mask pixels / detect_pixels), so
+// a view that shows a hidden fruitlet at all counts as much as one that shows
+// a visible one whole; with 0, d_i = v_i(c).
 
 #include <algorithm>
 #include <fvp/map/visibility.hpp>
@@ -32,10 +36,26 @@ struct WholeViewConfig {
   double whole_threshold = 0.9;  // v* from which a fruitlet counts as seen whole
   int min_views = 3;             // frames sizing's association needs (its min_cluster)
   double view_gain = 0.5;        // worth of a view of a fruitlet seen in fewer frames
+  /// Predicted mask pixels that count as a detection (0: credit the visible share).
+  double detect_pixels = 0;
+  /// Candidates on the cap around the Attention Region added to each round,
+  /// so that sides no fruitlet's own samples reach can be scored too.
+  int region_points = 0;
   VisibilityOptions visibility;
 };
 
-/// sum_i max(0, v_i(pose) - v_i*) + view_gain * sum_{views_i < min_views} v_i(pose).
+/// Share of a detection (0..1) that a view buys for a fruitlet of `radius`
+/// at `depth` whose silhouette it shows `visible` of, with focal length `fx`.
+inline double detectionCredit(double visible, double radius, double depth, double fx,
+                              double detect_pixels) {
+  if (!(detect_pixels > 0)) return visible;
+  if (!(depth > 0)) return 0;
+  const double silhouette_radius_px = fx * radius / depth;
+  const double pixels = visible * M_PI * silhouette_radius_px * silhouette_radius_px;
+  return std::min(1.0, pixels / detect_pixels);
+}
+
+/// sum_i max(0, v_i(pose) - v_i*) + view_gain * sum_{views_i < min_views} d_i(pose).
 template <class Map>
 double wholeViewGain(const Map& map, const StereoCamera& camera, const Pose& pose,
                      const std::vector<FruitletTrack>& tracks, const WholeViewConfig& config) {
@@ -44,7 +64,12 @@ double wholeViewGain(const Map& map, const StereoCamera& camera, const Pose& pos
     const bool needs_views = t.views < config.min_views;
     if (t.best_visible >= 1 && !needs_views) continue;
     const double v = visibleFraction(map, camera, pose, t.sphere, config.visibility);
-    gain += std::max(0.0, v - t.best_visible) + (needs_views ? config.view_gain * v : 0.0);
+    gain += std::max(0.0, v - t.best_visible);
+    if (needs_views) {
+      const double depth = (t.sphere.centre - pose.translation()).norm();
+      gain += config.view_gain *
+              detectionCredit(v, t.sphere.radius, depth, camera.fx(), config.detect_pixels);
+    }
   }
   return gain;
 }
