@@ -115,12 +115,21 @@ TEST(ViewpointPlanner, NonAttentionVariantUsesUnknownGain) {
   for (const auto& c : round.candidates) EXPECT_DOUBLE_EQ(c.ig, c.gain.unknown);
 }
 
+fvp::PlannerConfig wholeViewConfig() {
+  fvp::PlannerConfig c = fvpConfig();
+  c.gain_kind = fvp::GainKind::WholeView;
+  return c;
+}
+
+/// The robot side of these tests and the camera 0.4 m out on it.
+const Eigen::Vector3d kSide(0, -1, 0);
+fvp::Pose sidePose() { return fvp::lookAt(region().center + 0.4 * kSide, region().center); }
+
 TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainPerSecond) {
   const fvp::DualMap map = observedMap();
-  fvp::PlannerConfig config = fvpConfig();
-  config.gain_kind = fvp::GainKind::WholeView;
-  const Eigen::Vector3d side(0, -1, 0);
-  const fvp::Pose current = fvp::lookAt(region().center + 0.4 * side, region().center);
+  fvp::PlannerConfig config = wholeViewConfig();
+  const Eigen::Vector3d& side = kSide;
+  const fvp::Pose current = sidePose();
   // One fruitlet seen whole, one only a third: views are sampled around the
   // second alone, and every view costs its distance (as seconds) plus 1.
   fvp::WholeViewInputs whole;
@@ -149,10 +158,9 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
 
 TEST(ViewpointPlanner, WholeViewRegionPointsAddACapAroundTheAttentionRegion) {
   const fvp::DualMap map = observedMap();
-  fvp::PlannerConfig config = fvpConfig();
-  config.gain_kind = fvp::GainKind::WholeView;
-  const Eigen::Vector3d side(0, -1, 0);
-  const fvp::Pose current = fvp::lookAt(region().center + 0.4 * side, region().center);
+  fvp::PlannerConfig config = wholeViewConfig();
+  const Eigen::Vector3d& side = kSide;
+  const fvp::Pose current = sidePose();
   fvp::WholeViewInputs whole;
   whole.tracks = {{{region().center, 0.006}, 1.0, 3}};  // finished: no views of its own
   const std::size_t without =
