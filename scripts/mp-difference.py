@@ -5,9 +5,10 @@ Every method of an fvp-experiment results folder ran on the same scenes, so the 
 pooled MP (matched over true fruitlets, in points) is paired by scene. Scenes are resampled with
 replacement (fixed seed, so the interval is reproducible) and the 2.5th and 97.5th percentiles
 of the resampled differences give a 95 % interval. An interval that contains 0 means that these
-scenes cannot tell the two methods apart.
+scenes cannot tell the two methods apart. Several folders pool their scenes.
 
-    scripts/mp-difference.py RESULTS [--method fvp-whole] [--budgets 60,120] [--resamples 10000]
+    scripts/mp-difference.py RESULTS [RESULTS ...] [--method fvp-whole] [--budgets 60,120]
+                             [--resamples 10000]
 """
 import argparse
 import collections
@@ -16,13 +17,15 @@ import pathlib
 import random
 
 
-def load(results):
-    """(method, budget) -> {scene: (matched, gt)} from trials.csv."""
+def load(folders):
+    """(method, budget) -> {scene: (matched, gt)} from each folder's trials.csv."""
     table = collections.defaultdict(dict)
-    with open(pathlib.Path(results) / "trials.csv") as f:
-        for row in csv.DictReader(f):
-            scene = (row["topology"], row["trial"])
-            table[(row["method"], row["budget_s"])][scene] = (int(row["matched"]), int(row["gt"]))
+    for results in folders:
+        with open(pathlib.Path(results) / "trials.csv") as f:
+            for row in csv.DictReader(f):
+                scene = (results, row["topology"], row["trial"])
+                matched_gt = (int(row["matched"]), int(row["gt"]))
+                table[(row["method"], row["budget_s"])][scene] = matched_gt
     return table
 
 
@@ -33,7 +36,7 @@ def pooled_mp(rows):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results")
+    parser.add_argument("results", nargs="+")
     parser.add_argument("--method", default="fvp-whole")
     parser.add_argument("--budgets", default="60,120")
     parser.add_argument("--resamples", type=int, default=10000)
@@ -45,7 +48,7 @@ def main():
     for budget in args.budgets.split(","):
         ours = table.get((args.method, budget))
         if not ours:
-            raise SystemExit(f"{args.results}: no trials of {args.method} at {budget} s")
+            raise SystemExit(f"{' '.join(args.results)}: no trials of {args.method} at {budget} s")
         for other_name in methods:
             other = table.get((other_name, budget), {})
             scenes = sorted(set(ours) & set(other))
