@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <fvp/core/error.hpp>
+#include <fvp/core/utf8.hpp>
 #include <fvp/robot/robot_model.hpp>
 #include <map>
 #include <numeric>
@@ -192,6 +193,8 @@ RobotModel RobotModel::parse(const std::string& urdf_xml, const std::string& wha
 
 RobotModel RobotModel::parse(const std::string& urdf_xml, const std::string& what,
                              const LoadOptions& options) {
+  if (const auto bad = firstInvalidUtf8(urdf_xml))
+    throw Error(what, "not UTF-8 text (byte " + std::to_string(*bad) + ")");
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
   if (!urdf || !urdf->getRoot()) throw Error(what, "not a valid URDF robot");
   RobotModel model = RobotModelBuilder::build(*urdf, what, options);

@@ -134,6 +134,16 @@ TEST(RobotModel, BadInputThrowsErrorsNamingTheFile) {
   const std::string box = "<box size=\"0.22 0.22 0.03\"/>";
   text.replace(text.find(box), box.size(), "<mesh filename=\"carriage.stl\"/>");
   EXPECT_THROW(RobotModel::parse(text, "mesh.urdf"), Error);
+  // A name ending in a cut-short UTF-8 sequence (TinyXML would read past the text).
+  text = urdfText();
+  text.replace(text.find("<joint name=\""), 13, "<joint name=\"s\xE9\xE9");
+  try {
+    RobotModel::parse(text, "accented.urdf");
+    FAIL() << "text that is not UTF-8 was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.path(), "accented.urdf");
+    EXPECT_NE(std::string(e.what()).find("not UTF-8"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
