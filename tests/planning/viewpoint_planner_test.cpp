@@ -125,10 +125,15 @@ fvp::PlannerConfig wholeViewConfig() {
 const Eigen::Vector3d kSide(0, -1, 0);
 fvp::Pose sidePose() { return fvp::lookAt(region().center + 0.4 * kSide, region().center); }
 
+/// One whole-view proposal round on observedMap() from sidePose().
+fvp::ProposalRound wholeViewRound(const fvp::PlannerConfig& config,
+                                  const fvp::WholeViewInputs& whole) {
+  return fvp::ViewpointPlanner(config, region(), kSide, 7)
+      .propose(observedMap(), smallCamera(), sidePose(), nullptr, 1, false, whole);
+}
+
 TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainPerSecond) {
-  const fvp::DualMap map = observedMap();
-  fvp::PlannerConfig config = wholeViewConfig();
-  const Eigen::Vector3d& side = kSide;
+  const fvp::PlannerConfig config = wholeViewConfig();
   const fvp::Pose current = sidePose();
   // One fruitlet seen whole, one only a third: views are sampled around the
   // second alone, and every view costs its distance (as seconds) plus 1.
@@ -138,12 +143,10 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
   whole.seconds = [&](const fvp::Pose& p) {
     return 1.0 + (p.translation() - current.translation()).norm();
   };
-  fvp::ViewpointPlanner plain(fvpConfig(), region(), side, 7);
+  fvp::ViewpointPlanner plain(fvpConfig(), region(), kSide, 7);
   const std::size_t roi_views =
-      plain.propose(map, smallCamera(), current, nullptr).candidates.size();
-  fvp::ViewpointPlanner planner(config, region(), side, 7);
-  const fvp::ProposalRound round =
-      planner.propose(map, smallCamera(), current, nullptr, 1, false, whole);
+      plain.propose(observedMap(), smallCamera(), current, nullptr).candidates.size();
+  const fvp::ProposalRound round = wholeViewRound(config, whole);
   ASSERT_EQ(round.candidates.size(), roi_views + 5);
   int around_hidden = 0;
   for (const fvp::Candidate& c : round.candidates) {
@@ -157,19 +160,12 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
 }
 
 TEST(ViewpointPlanner, WholeViewRegionPointsAddACapAroundTheAttentionRegion) {
-  const fvp::DualMap map = observedMap();
   fvp::PlannerConfig config = wholeViewConfig();
-  const Eigen::Vector3d& side = kSide;
-  const fvp::Pose current = sidePose();
   fvp::WholeViewInputs whole;
   whole.tracks = {{{region().center, 0.006}, 1.0, 3}};  // finished: no views of its own
-  const std::size_t without =
-      fvp::ViewpointPlanner(config, region(), side, 7)
-          .propose(map, smallCamera(), current, nullptr, 1, false, whole)
-          .candidates.size();
+  const std::size_t without = wholeViewRound(config, whole).candidates.size();
   config.whole_view.region_points = 7;
-  const fvp::ProposalRound round = fvp::ViewpointPlanner(config, region(), side, 7)
-                                       .propose(map, smallCamera(), current, nullptr, 1, false, whole);
+  const fvp::ProposalRound round = wholeViewRound(config, whole);
   ASSERT_EQ(round.candidates.size(), without + 7);
   int on_cap = 0;
   for (const fvp::Candidate& c : round.candidates) {
@@ -177,7 +173,7 @@ TEST(ViewpointPlanner, WholeViewRegionPointsAddACapAroundTheAttentionRegion) {
     ++on_cap;
     // At the sensor distance, within the cap's half angle of the robot side.
     EXPECT_NEAR((c.position() - region().center).norm(), config.sampling.sensor_distance, 1e-9);
-    EXPECT_LE(std::acos((c.position() - region().center).normalized().dot(side)),
+    EXPECT_LE(std::acos((c.position() - region().center).normalized().dot(kSide)),
               config.sampling.cap_half_angle + 1e-9);
   }
   EXPECT_EQ(on_cap, 7);
