@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
 """Why each true fruitlet went unmatched, per method, from an fvp-experiment results folder.
 
-For each finished trial of the method(s), the budget prefix's sizes.csv is matched to its
-ground_truth.yaml within the 1 cm gate (closest pairs first; a trial whose count differs from
-fvp-eval's metrics.json is flagged), and each unmatched true fruitlet is put in one class by the
-planner's online tracks (fruitlets.csv, written by fvp-whole at the end of the run, so they are
-the full run's):
+For each finished trial of the method(s), fvp-eval --list (its own matching, into a scratch
+folder) names the true fruitlets that the budget prefix's sizes.csv missed, and each is put in
+one class by the planner's online tracks (fruitlets.csv, written by fvp-whole at the end of the
+run, so they are the full run's):
   no-track     no track centre within 1.5 cm: never found
   few-frames   its track has fewer than 3 detections (sizing's association needs 3)
   size-off     a size lies within 2 cm, but not within the gate: merged with a neighbour, or off
@@ -13,17 +12,18 @@ the full run's):
 Methods without fruitlets.csv (every Table I variant) only get no-track.
 
     scripts/miss-causes.py RESULTS --methods fvp-whole [--budget 120] [--list]
+                           [--eval build/release/tools/fvp-eval]
 """
 import argparse
 import csv
-import json
 import math
 import pathlib
+import subprocess
 import sys
+import tempfile
 
 import yaml
 
-GATE = 0.01
 TRACK_GATE = 0.015
 NEAR_SIZE = 0.02
 MIN_FRAMES = 3
@@ -33,15 +33,13 @@ def points(rows):
     return [(float(r["x"]), float(r["y"]), float(r["z"])) for r in rows]
 
 
-def match(truth, sizes):
-    """Indices of the true fruitlets matched, closest pairs first."""
-    pairs = sorted((math.dist(t, s), i, j) for i, t in enumerate(truth) for j, s in enumerate(sizes))
-    used_t, used_s = set(), set()
-    for d, i, j in pairs:
-        if d <= GATE and i not in used_t and j not in used_s:
-            used_t.add(i)
-            used_s.add(j)
-    return used_t
+def missed(fvp_eval, prefix, scratch):
+    """Indices of the true fruitlets fvp-eval leaves unmatched in `prefix`."""
+    listing = subprocess.run([fvp_eval, str(prefix), "--list", "--out", scratch], check=True,
+                             capture_output=True, text=True).stdout
+    # Rows "fruitlet  true mm  missed" of the --list table.
+    rows = (line.split() for line in listing.splitlines())
+    return {int(r[0]) for r in rows if len(r) == 3 and r[0].isdigit() and r[2] == "missed"}
 
 
 def classify(t, sizes, tracks):
@@ -55,45 +53,52 @@ def classify(t, sizes, tracks):
     return "no-size", near
 
 
+def read_tracks(trial):
+    """(centre, {views, best_visible}) of the planner's tracks; none without fruitlets.csv."""
+    if not (trial / "fruitlets.csv").exists():
+        return []
+    with open(trial / "fruitlets.csv") as f:
+        return [(points([r])[0], {"views": int(r["views"]), "best_visible": float(r["best_visible"])})
+                for r in csv.DictReader(f)]
+
+
+def trial_misses(trial, budget, fvp_eval):
+    """(fruitlet id, cause, nearest track) of each true fruitlet the trial missed at `budget`."""
+    prefix = trial / f"budget-{budget}"
+    if not (prefix / "sizes.csv").exists():
+        prefix = trial  # the run's own budget
+    truth = yaml.safe_load((prefix / "ground_truth.yaml").read_text())["fruitlets"]
+    with open(prefix / "sizes.csv") as f:
+        sizes = points(list(csv.DictReader(f)))
+    tracks = read_tracks(trial)
+    with tempfile.TemporaryDirectory() as scratch:
+        ids = missed(fvp_eval, prefix, scratch)
+    centre = lambda f: (f["center"]["x"], f["center"]["y"], f["center"]["z"])
+    return [(f["id"], *classify(centre(f), sizes, tracks)) for f in truth if f["id"] in ids]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results")
     parser.add_argument("--methods", required=True)
     parser.add_argument("--budget", default="120")
     parser.add_argument("--list", action="store_true", help="print every miss")
+    parser.add_argument("--eval", default="build/release/tools/fvp-eval",
+                        help="the fvp-eval that matches sizes to the truth")
     args = parser.parse_args()
     for method in args.methods.split(","):
         folder = pathlib.Path(args.results) / "trials" / method
         if not folder.is_dir():
             sys.exit(f"{folder}: no such method folder")
-        counts, misses = {}, []
+        counts, lines = {}, []
         for trial in sorted(t for t in folder.iterdir() if (t / "metrics.json").exists()):
-            prefix = trial / f"budget-{args.budget}"
-            if not (prefix / "sizes.csv").exists():
-                prefix = trial  # the run's own budget
-            truth_rows = yaml.safe_load((prefix / "ground_truth.yaml").read_text())["fruitlets"]
-            truth = [(f["center"]["x"], f["center"]["y"], f["center"]["z"]) for f in truth_rows]
-            with open(prefix / "sizes.csv") as f:
-                sizes = points(list(csv.DictReader(f)))
-            tracks = []
-            if (trial / "fruitlets.csv").exists():
-                with open(trial / "fruitlets.csv") as f:
-                    for r in csv.DictReader(f):
-                        tracks.append((points([r])[0], {"views": int(r["views"]),
-                                                        "best_visible": float(r["best_visible"])}))
-            matched = match(truth, sizes)
-            if len(matched) != json.loads((prefix / "metrics.json").read_text())["matched"]:
-                print(f"{trial.name}: closest-pairs matching differs from fvp-eval's", file=sys.stderr)
-            for i, t in enumerate(truth):
-                if i in matched:
-                    continue
-                cause, near = classify(t, sizes, tracks)
+            for fruitlet, cause, near in trial_misses(trial, args.budget, args.eval):
                 counts[cause] = counts.get(cause, 0) + 1
                 seen = f"track: {near[1]['views']} frames, v* {near[1]['best_visible']:.2f}" if near else ""
-                misses.append(f"  {trial.name} fruitlet {i}: {cause} {seen}")
+                lines.append(f"  {trial.name} fruitlet {fruitlet}: {cause} {seen}")
         print(f"{method}: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
         if args.list:
-            print("\n".join(misses))
+            print("\n".join(lines))
 
 
 if __name__ == "__main__":
