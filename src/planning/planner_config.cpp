@@ -96,6 +96,7 @@ void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesy
   }
   read(node, "whole_threshold", w.whole_threshold, Range::closed(0, 1), what);
   read(node, "unknown_free_path", w.visibility.unknown_free_path, Range::positive(1e6), what);
+  read(node, "unknown_depth", w.visibility.unknown_depth, Range::nonNegative(100), what);
   read(node, "min_views", w.min_views, Range::closed(0, 1000), what);
   read(node, "view_gain", w.view_gain, Range::closed(0, 1e6), what);
   read(node, "detect_pixels", w.detect_pixels, Range::closed(0, 1e8), what);
@@ -256,6 +257,7 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
         << (w.unknown_exploration ? "unknown" : "attention");
     out << YAML::Key << "whole_threshold" << YAML::Value << w.whole_threshold;
     out << YAML::Key << "unknown_free_path" << YAML::Value << w.visibility.unknown_free_path;
+    out << YAML::Key << "unknown_depth" << YAML::Value << w.visibility.unknown_depth;
     out << YAML::Key << "min_views" << YAML::Value << w.min_views;
     out << YAML::Key << "view_gain" << YAML::Value << w.view_gain;
     out << YAML::Key << "detect_pixels" << YAML::Value << w.detect_pixels;

@@ -107,5 +107,33 @@ TEST(Visibility, RayVisibilityMultipliesUnknownVoxels) {
   EXPECT_NEAR(coarse, std::exp(-3 * 0.01 / 0.03), 1e-12);
 }
 
+TEST(Visibility, UnknownSpaceOccludesOnlyWithinItsDepthOfTheEnd) {
+  const DualMap map(region());
+  // The same 9 fine voxels; with a depth of 2 cm only the voxels the last
+  // 2 cm of the segment cross count: it ends 0.1 mm short of x = 2.7 cm, so
+  // they are those from x = 0.6 cm on, 7 of them.
+  const Eigen::Vector3d origin(0.0001, 0.0015, 1.0015);
+  const double length = 0.027 - 0.0002;
+  EXPECT_NEAR(rayVisibility(map, origin, Eigen::Vector3d::UnitX(), length, 0.03, 0.02),
+              std::exp(-7 * 0.1), 1e-12);
+  // A depth past the segment's length counts them all, as no depth does.
+  EXPECT_NEAR(rayVisibility(map, origin, Eigen::Vector3d::UnitX(), length, 0.03, 1.0),
+              std::exp(-9 * 0.1), 1e-12);
+}
+
+TEST(Visibility, ADepthOfUnknownSpaceLetsAViewThroughUnseenAirSeeTheFruitlet) {
+  const DualMap map(region());  // nothing observed; 35 cm from the fruitlet
+  VisibilityOptions o = fine();
+  const Pose view = lookAt(kEye, kFruitlet);
+  // All 35 cm of unknown space hide it; 1 cm of canopy in front of it lets
+  // through exp(-1 cm / 3 cm), up to the voxels the last 1 cm only enters:
+  // four or five 3 mm voxels, as the rays run nearly along y.
+  EXPECT_LT(visibleFraction(map, camera(), view, kSphere, o), 1e-4);
+  o.unknown_depth = 0.01;
+  const double v = visibleFraction(map, camera(), view, kSphere, o);
+  EXPECT_GT(v, std::exp(-0.02 / 0.03) - 1e-9);
+  EXPECT_LT(v, std::exp(-0.01 / 0.03) + 1e-9);
+}
+
 }  // namespace
 }  // namespace fvp

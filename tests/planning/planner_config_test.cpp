@@ -83,12 +83,14 @@ TEST(PlannerConfig, WholeViewConfigLoadsAndRoundTrips) {
   c.whole_view.lambda = 0.25;
   c.whole_view.unknown_exploration = true;
   c.whole_view.visibility.unknown_free_path = 0.07;
+  c.whole_view.visibility.unknown_depth = 0.12;
   c.whole_view.detect_pixels = 150;
   c.whole_view.region_points = 12;
   const fvp::PlannerConfig back = fvp::parsePlannerConfig(fvp::plannerConfigToYaml(c), "x");
   EXPECT_DOUBLE_EQ(back.whole_view.lambda, 0.25);
   EXPECT_TRUE(back.whole_view.unknown_exploration);
   EXPECT_DOUBLE_EQ(back.whole_view.visibility.unknown_free_path, 0.07);
+  EXPECT_DOUBLE_EQ(back.whole_view.visibility.unknown_depth, 0.12);
   EXPECT_DOUBLE_EQ(back.whole_view.detect_pixels, 150);
   EXPECT_EQ(back.whole_view.region_points, 12);
   EXPECT_EQ(back.whole_view.visibility.surface_samples, c.whole_view.visibility.surface_samples);

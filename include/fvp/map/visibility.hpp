@@ -18,6 +18,15 @@
 // seen) would hide a fruitlet 1000 to 1, so every view through space not yet
 // observed would look useless. A free path per metre of unknown space (the
 // canopy's mean free path) makes it resolution-free.
+//
+// That path is the canopy's, and the canopy has a depth: the unknown space
+// farther in front of a fruitlet is mostly the open alley the arm moves in,
+// never seen only because no camera has looked through it yet. With
+// `unknown_depth` set, unknown voxels occlude only within that distance of
+// the ray's end at the fruitlet; without it, a view whose rays cross 15 cm
+// of space not yet seen (any view off the first one's frustum) predicts
+// about exp(-5) of a fruitlet, and the whole-view gain is blind to all but
+// the views already taken.
 // Templates on the map so that a caller can walk any map with DualMap's
 // walkRay interface.
 
@@ -36,6 +45,9 @@ struct VisibilityOptions {
   /// Mean free path of a ray through unknown space, metres: an unknown
   /// voxel of edge s lets a ray through with probability exp(-s / path).
   double unknown_free_path = 0.03;
+  /// Metres in front of the fruitlet within which unknown space occludes
+  /// (the canopy's depth); 0: unknown space occludes all along the ray.
+  double unknown_depth = 0;
   int surface_samples = 24;  // points on the silhouette disc
   /// Added to the fruitlet's radius for the sphere whose voxels do not
   /// occlude: its estimated centre and radius are off by a few millimetres.
@@ -48,6 +60,7 @@ struct VisibilityOptions {
 
 inline void VisibilityOptions::validate() const {
   requireOption("VisibilityOptions", "unknown_free_path", unknown_free_path, Range::positive(1e9));
+  requireOption("VisibilityOptions", "unknown_depth", unknown_depth, Range::nonNegative(100));
   requireOption("VisibilityOptions", "surface_samples", surface_samples, Range::closed(1, 4096));
   requireOption("VisibilityOptions", "exclusion_margin", exclusion_margin, Range::nonNegative(1));
   requireOption("VisibilityOptions", "max_range", max_range, Range::positive(100));
@@ -61,13 +74,17 @@ struct FruitletSphere {
 
 /// Visibility likelihood of the segment origin -> origin + length * direction
 /// (unit): the product of (1 - P_occ) over the voxels it enters, 0 once it
-/// meets an occupied one. `Map` walks rays as DualMap::walkRay does and has
-/// its config() resolutions.
+/// meets an occupied one. Unknown voxels count only where the segment is
+/// within `unknown_depth` of its end (0: everywhere). `Map` walks rays as
+/// DualMap::walkRay does and has its config() resolutions.
 template <class Map>
 double rayVisibility(const Map& map, const Eigen::Vector3d& origin,
-                     const Eigen::Vector3d& direction, double length, double unknown_free_path) {
-  const double pass_fine = std::exp(-map.config().fine_resolution / unknown_free_path);
-  const double pass_coarse = std::exp(-map.config().coarse_resolution / unknown_free_path);
+                     const Eigen::Vector3d& direction, double length, double unknown_free_path,
+                     double unknown_depth = 0) {
+  const double fine = map.config().fine_resolution, coarse = map.config().coarse_resolution;
+  const double pass_fine = std::exp(-fine / unknown_free_path);
+  const double pass_coarse = std::exp(-coarse / unknown_free_path);
+  const double unknown_from = unknown_depth > 0 ? length - unknown_depth : 0;
   double visible = 1.0;
   map.walkRay(origin, direction, length, [&](const auto& voxel) {
     switch (voxel.state()) {
@@ -75,7 +92,8 @@ double rayVisibility(const Map& map, const Eigen::Vector3d& origin,
         visible = 0;
         return false;
       case VoxelState::Unknown:
-        visible *= voxel.fine ? pass_fine : pass_coarse;
+        if (voxel.t_enter + (voxel.fine ? fine : coarse) > unknown_from)
+          visible *= voxel.fine ? pass_fine : pass_coarse;
         return true;
       default:
         return true;
@@ -126,7 +144,8 @@ double visibleFraction(const Map& map, const StereoCamera& camera, const Pose& p
     const auto inside = detail::lineSphereInterval(eye, direction, fruitlet.centre, keep_out);
     const double stop = inside ? std::min(length, inside->first) : length;
     if (stop > 0)
-      sum += rayVisibility(map, eye, direction, stop, options.unknown_free_path);
+      sum += rayVisibility(map, eye, direction, stop, options.unknown_free_path,
+                           options.unknown_depth);
     else
       sum += 1;  // the camera is at the fruitlet: nothing between
   }
