@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fvp/io/csv.hpp>
 #include <fvp/planning/run_log.hpp>
 
@@ -32,9 +33,21 @@ const std::vector<std::string>& runCsvHeader() {
                                                   "unknown_m3",
                                                   "render_wall_s",
                                                   "perception_wall_s",
-                                                  "write_wall_s"};
+                                                  "write_wall_s",
+                                                  "whole_gain"};
   return header;
 }
+
+namespace {
+// Added after run.csv was first written: read as nan from older files.
+const char* const kWholeGain = "whole_gain";
+
+std::vector<std::string> requiredColumns() {
+  std::vector<std::string> required = runCsvHeader();
+  required.erase(std::find(required.begin(), required.end(), kWholeGain));
+  return required;
+}
+}  // namespace
 
 void writeRunCsv(const std::filesystem::path& file, const std::vector<StepRecord>& steps) {
   CsvTable table(runCsvHeader());
@@ -71,13 +84,15 @@ void writeRunCsv(const std::filesystem::path& file, const std::vector<StepRecord
                   n(s.unknown_m3),
                   n(s.render_wall_s),
                   n(s.perception_wall_s),
-                  n(s.write_wall_s)});
+                  n(s.write_wall_s),
+                  n(s.whole_gain)});
   }
   table.write(file);
 }
 
 std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
-  const CsvTable table = CsvTable::read(file, runCsvHeader());
+  const CsvTable table = CsvTable::read(file, requiredColumns());
+  const bool has_whole_gain = table.has(kWholeGain);
   std::vector<StepRecord> steps;
   for (std::size_t r = 0; r < table.size(); ++r) {
     StepRecord s;
@@ -107,6 +122,7 @@ std::vector<StepRecord> readRunCsv(const std::filesystem::path& file) {
     s.render_wall_s = table.number(r, "render_wall_s");
     s.perception_wall_s = table.number(r, "perception_wall_s");
     s.write_wall_s = table.number(r, "write_wall_s");
+    if (has_whole_gain) s.whole_gain = table.numberOrNan(r, kWholeGain);
     steps.push_back(s);
   }
   return steps;

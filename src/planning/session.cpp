@@ -270,8 +270,7 @@ std::optional<Move> SessionState::plan() {
     if (record.rounds > 0) finishStep(record);
     return std::nullopt;
   }
-  record.ig = move->candidate.ig;
-  record.utility = move->candidate.utility;
+  record.setChosen(move->candidate);
   // Stop before a move that the budget cannot pay for in full.
   const double move_cost =
       move->trajectory.duration() + config.capture_latency_s + last_map_update_s;
@@ -324,8 +323,7 @@ void Session::integrate(const Move& move, double trajectory_s, CameraFrame frame
   s.pending.reset();
   record.trajectory_s = s.budget.charge(Phase::Trajectory, trajectory_s);
   record.capture_s = s.budget.charge(Phase::Capture, s.config.capture_latency_s);
-  record.ig = move.candidate.ig;
-  record.utility = move.candidate.utility;
+  record.setChosen(move.candidate);
   s.joints = joints;
   s.integrate(std::move(frame), record);
   s.finishStep(record);

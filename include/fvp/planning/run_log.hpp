@@ -1,12 +1,14 @@
 #pragma once
 // run.csv of a session: one row per step (the initial view is step 0), the
-// seconds charged to each phase, the chosen pose, its IG and utility, how many
+// seconds charged to each phase, the chosen pose, its IG, utility and (fvp-whole)
+// whole-view gain, how many
 // candidates were evaluated, and the unknown volume inside the Attention
 // Region after the step's scan was integrated.
 
 #include <cstddef>
 #include <filesystem>
 #include <fvp/core/pose.hpp>
+#include <fvp/planning/candidate.hpp>
 #include <limits>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ struct StepRecord {
   Pose pose = Pose::Identity();  // camera pose captured from
   double ig = std::numeric_limits<double>::quiet_NaN();
   double utility = std::numeric_limits<double>::quiet_NaN();
+  double whole_gain = std::numeric_limits<double>::quiet_NaN();  // fvp-whole's gain of the view
   std::size_t candidates = 0;  // scored (in the workspace), over every round of the step
   std::size_t sampled = 0;     // sampled before the workspace filter
   std::size_t targets = 0;     // ROI frontier targets in the last round
@@ -33,6 +36,13 @@ struct StepRecord {
   // Wall time of the simulated camera, not charged: rendering, then SGBM +
   // segmentation + point cloud, then writing the frame's files.
   double render_wall_s = 0, perception_wall_s = 0, write_wall_s = 0;
+
+  /// Records the scores of the view the step moves to.
+  void setChosen(const Candidate& c) {
+    ig = c.ig;
+    utility = c.utility;
+    whole_gain = c.whole_gain;
+  }
 
   double chargedSeconds() const {
     return sampling_s + gain_s + motion_s + map_update_s + trajectory_s + capture_s;
