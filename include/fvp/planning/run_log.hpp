@@ -1,9 +1,9 @@
 #pragma once
 // run.csv of a session: one row per step (the initial view is step 0), the
-// seconds charged to each phase, the chosen pose, its IG, utility and (fvp-whole)
-// whole-view gain, how many
-// candidates were evaluated, and the unknown volume inside the Attention
-// Region after the step's scan was integrated.
+// seconds charged to each phase, the chosen pose, its IG, utility and
+// (fvp-whole) whole-view gain, how many candidates were evaluated, and the
+// unknown volume inside the Attention Region after the step's scan was
+// integrated.
 
 #include <cstddef>
 #include <filesystem>
