@@ -16,7 +16,8 @@
 //   motion: {max_attempts}
 //   whole_view: {lambda, exploration: attention | unknown, whole_threshold,
 //                unknown_free_path, unknown_depth, min_views, view_gain, detect_pixels,
-//                region_points, surface_samples, exclusion_margin}   (information_gain: whole_view only)
+//                region_points, surface_samples, exclusion_margin}
+//                (information_gain: whole_view only)
 //
 // Every key but name and sampler is optional (defaults below).
 
