@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2758
+candidates: 2548
 attempts: 18
-budget_used_s: 228.25395738985941
-wall_s: 22.463426527999999
+budget_used_s: 230.3956050006702
+wall_s: 20.047613697999999
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 0.00013332600000000002
+final_unknown_m3: 0.00034703099999999998

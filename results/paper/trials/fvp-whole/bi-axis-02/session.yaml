@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2614
-attempts: 18
-budget_used_s: 233.80604692918297
-wall_s: 20.050926888999999
+views: 19
+candidates: 3106
+attempts: 19
+budget_used_s: 230.5656985715749
+wall_s: 18.117994399000001
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 0.00016040700000000002
+final_unknown_m3: 0.000139104

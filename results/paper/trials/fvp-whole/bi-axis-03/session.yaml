@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2812
-attempts: 17
-budget_used_s: 232.14396414650423
-wall_s: 23.060611058999999
+views: 18
+candidates: 2783
+attempts: 18
+budget_used_s: 231.05203175872188
+wall_s: 27.823631184
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
-final_unknown_m3: 0.00034751699999999999
+final_unknown_m3: 0.00056178900000000004

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 17
-candidates: 2508
-attempts: 17
-budget_used_s: 234.03559989328627
-wall_s: 20.171260299
+candidates: 2286
+attempts: 18
+budget_used_s: 230.47806912251301
+wall_s: 24.216689733999999
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
-final_unknown_m3: 7.9568999999999997e-05
+final_unknown_m3: 4.4873999999999998e-05

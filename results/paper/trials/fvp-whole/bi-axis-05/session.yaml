@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2749
+candidates: 2448
 attempts: 18
-budget_used_s: 228.40497323952508
-wall_s: 21.520412006000001
+budget_used_s: 230.40863060129027
+wall_s: 17.316204955
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
-final_unknown_m3: 0.000107568
+final_unknown_m3: 2.2518000000000004e-05

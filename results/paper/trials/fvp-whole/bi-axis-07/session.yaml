@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2595
+candidates: 2372
 attempts: 18
-budget_used_s: 230.11136671397736
-wall_s: 23.090869589
+budget_used_s: 236.84200372539019
+wall_s: 17.630289953999998
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 0.00022850100000000001
+final_unknown_m3: 4.6683000000000007e-05

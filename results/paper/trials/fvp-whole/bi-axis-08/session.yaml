@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 3046
-attempts: 18
-budget_used_s: 228.69114463287417
-wall_s: 22.050429069
+views: 19
+candidates: 2662
+attempts: 20
+budget_used_s: 238.51123834550015
+wall_s: 24.649482689999999
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 6.6879000000000008e-05
+final_unknown_m3: 0.000195534

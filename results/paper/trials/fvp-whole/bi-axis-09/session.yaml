@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2531
-attempts: 18
-budget_used_s: 233.29384986546037
-wall_s: 20.909419955000001
+views: 19
+candidates: 2799
+attempts: 19
+budget_used_s: 236.17449216201382
+wall_s: 23.6662599
 stop_reason: budget
 initial_unknown_m3: 0.00090433799999999997
-final_unknown_m3: 6.4044000000000012e-05
+final_unknown_m3: 0.00026986499999999999

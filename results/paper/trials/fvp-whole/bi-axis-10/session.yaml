@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2390
+candidates: 2453
 attempts: 18
-budget_used_s: 233.48065191685072
-wall_s: 18.077461688
+budget_used_s: 236.98461863357377
+wall_s: 19.101810368999999
 stop_reason: budget
 initial_unknown_m3: 0.0009042840000000001
-final_unknown_m3: 6.7743000000000005e-05
+final_unknown_m3: 9.7335000000000002e-05

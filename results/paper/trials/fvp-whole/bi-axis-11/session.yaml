@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2613
-attempts: 17
-budget_used_s: 232.58719297376521
-wall_s: 18.468533188999999
+views: 19
+candidates: 2653
+attempts: 19
+budget_used_s: 231.78030873953162
+wall_s: 21.67608165
 stop_reason: budget
 initial_unknown_m3: 0.00090477000000000005
-final_unknown_m3: 8.2674000000000002e-05
+final_unknown_m3: 0.000160839

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2379
-attempts: 18
-budget_used_s: 235.26217861502138
-wall_s: 19.219772348999999
+views: 17
+candidates: 2321
+attempts: 17
+budget_used_s: 228.16790946768225
+wall_s: 22.171128174
 stop_reason: budget
 initial_unknown_m3: 0.00090514800000000015
-final_unknown_m3: 2.8133999999999999e-05
+final_unknown_m3: 6.6014999999999997e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2373
-attempts: 17
-budget_used_s: 228.50726137621561
-wall_s: 16.431912273999998
+views: 18
+candidates: 2644
+attempts: 18
+budget_used_s: 231.71384504871878
+wall_s: 20.180278355999999
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00011261700000000001
+final_unknown_m3: 0.00022445100000000002

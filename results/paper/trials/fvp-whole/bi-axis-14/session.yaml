@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2731
-attempts: 18
-budget_used_s: 235.03673391260679
-wall_s: 20.521355972999999
+views: 17
+candidates: 2554
+attempts: 23
+budget_used_s: 232.94927787558731
+wall_s: 25.896597497999998
 stop_reason: budget
 initial_unknown_m3: 0.00090431100000000009
-final_unknown_m3: 6.9579000000000006e-05
+final_unknown_m3: 8.6589000000000007e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2564
-attempts: 17
-budget_used_s: 232.7600722785302
-wall_s: 19.690145899000001
+views: 18
+candidates: 2746
+attempts: 18
+budget_used_s: 234.01025699522546
+wall_s: 21.020647379
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.00020052899999999999
+final_unknown_m3: 0.000349191

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2860
-attempts: 18
-budget_used_s: 228.18506267323284
-wall_s: 24.004006379
+views: 19
+candidates: 3641
+attempts: 20
+budget_used_s: 237.13686920906247
+wall_s: 27.059634569
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00013805100000000001
+final_unknown_m3: 0.00037727100000000004

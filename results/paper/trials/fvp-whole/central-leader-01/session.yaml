@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3130
-attempts: 19
-budget_used_s: 232.86844721199941
-wall_s: 27.534062239000001
+views: 18
+candidates: 2921
+attempts: 18
+budget_used_s: 230.5050407193869
+wall_s: 24.596319276999999
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 0.00013880699999999999
+final_unknown_m3: 5.3406000000000003e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2520
+candidates: 2453
 attempts: 18
-budget_used_s: 239.41161015567826
-wall_s: 23.42426961
+budget_used_s: 230.45656518816529
+wall_s: 29.946117793999999
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
-final_unknown_m3: 0.00010670400000000001
+final_unknown_m3: 2.5461000000000006e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2262
-attempts: 17
-budget_used_s: 232.89202714117897
-wall_s: 19.195395141999999
+views: 18
+candidates: 2383
+attempts: 19
+budget_used_s: 237.40878811799462
+wall_s: 18.283503125999999
 stop_reason: budget
 initial_unknown_m3: 0.00090447300000000004
-final_unknown_m3: 8.5320000000000017e-05
+final_unknown_m3: 0.000100332

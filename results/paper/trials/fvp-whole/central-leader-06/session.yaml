@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2601
+candidates: 2579
 attempts: 18
-budget_used_s: 232.2549073457011
-wall_s: 22.640424887000002
+budget_used_s: 228.33297744573542
+wall_s: 19.37313576
 stop_reason: budget
 initial_unknown_m3: 0.00090412199999999993
-final_unknown_m3: 0.000138267
+final_unknown_m3: 0.00011472299999999999

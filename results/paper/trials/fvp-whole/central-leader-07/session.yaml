@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2719
-attempts: 17
-budget_used_s: 229.87067568817474
-wall_s: 26.512762408
+views: 19
+candidates: 3503
+attempts: 19
+budget_used_s: 234.0127242978306
+wall_s: 20.840507156000001
 stop_reason: budget
 initial_unknown_m3: 0.00090409500000000005
-final_unknown_m3: 2.9133000000000004e-05
+final_unknown_m3: 0.000286092

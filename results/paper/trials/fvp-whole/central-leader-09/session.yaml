@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3037
-attempts: 19
-budget_used_s: 236.81756665336513
-wall_s: 25.052146626999999
+views: 18
+candidates: 2677
+attempts: 18
+budget_used_s: 226.65920918267682
+wall_s: 20.572258400999999
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00021853800000000003
+final_unknown_m3: 0.00022199400000000002

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2312
-attempts: 17
-budget_used_s: 229.13929860728126
-wall_s: 20.087695180000001
+views: 18
+candidates: 2515
+attempts: 18
+budget_used_s: 232.38381322856461
+wall_s: 22.254817432999999
 stop_reason: budget
 initial_unknown_m3: 0.000904581
-final_unknown_m3: 5.0517000000000011e-05
+final_unknown_m3: 7.6113000000000008e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 1167
+candidates: 2294
 attempts: 18
-budget_used_s: 231.34105559647728
-wall_s: 17.268795931
+budget_used_s: 230.42888260037475
+wall_s: 18.472356217000002
 stop_reason: budget
 initial_unknown_m3: 0.00090536399999999997
-final_unknown_m3: 0.00018905400000000002
+final_unknown_m3: 0.00040878000000000008

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 3055
+candidates: 2963
 attempts: 18
-budget_used_s: 229.32916558431162
-wall_s: 21.764816024000002
+budget_used_s: 224.40568883336243
+wall_s: 23.812347583000001
 stop_reason: budget
 initial_unknown_m3: 0.00090512100000000005
-final_unknown_m3: 0.00010354500000000001
+final_unknown_m3: 0.00012152700000000002

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2618
-attempts: 19
-budget_used_s: 234.1846804209251
-wall_s: 20.167910374000002
+views: 18
+candidates: 2516
+attempts: 18
+budget_used_s: 232.42894993635605
+wall_s: 19.894517070999999
 stop_reason: budget
 initial_unknown_m3: 0.00090574200000000007
-final_unknown_m3: 0.00055692900000000006
+final_unknown_m3: 0.00018262800000000003

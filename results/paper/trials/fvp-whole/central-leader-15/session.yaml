@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 3021
+candidates: 2820
 attempts: 19
-budget_used_s: 237.70447295351767
-wall_s: 22.446591160000001
+budget_used_s: 239.93435605214191
+wall_s: 23.344301514000001
 stop_reason: budget
 initial_unknown_m3: 0.000905607
-final_unknown_m3: 0.00029511000000000001
+final_unknown_m3: 0.00017892900000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2766
-attempts: 18
-budget_used_s: 229.36319880366261
-wall_s: 21.649993028000001
+views: 19
+candidates: 2747
+attempts: 19
+budget_used_s: 236.08006994824939
+wall_s: 19.999178216000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00020611800000000001
+final_unknown_m3: 0.00028090800000000001

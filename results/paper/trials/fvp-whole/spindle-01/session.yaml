@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2980
-attempts: 18
-budget_used_s: 234.09296095278197
-wall_s: 26.617664182999999
+views: 19
+candidates: 3235
+attempts: 19
+budget_used_s: 236.28764300504713
+wall_s: 20.314874941999999
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 0.000152955
+final_unknown_m3: 0.00020179800000000002

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2494
+views: 18
+candidates: 2637
 attempts: 18
-budget_used_s: 231.17657504971999
-wall_s: 20.479387793000001
+budget_used_s: 228.22418314332268
+wall_s: 17.416394828000001
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
-final_unknown_m3: 2.1168000000000001e-05
+final_unknown_m3: 5.7213000000000003e-05

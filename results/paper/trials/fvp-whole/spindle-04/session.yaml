@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3050
-attempts: 19
-budget_used_s: 239.25086427278941
-wall_s: 22.330831164999999
+views: 18
+candidates: 2905
+attempts: 18
+budget_used_s: 233.46904413338427
+wall_s: 29.017541883
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 0.000194778
+final_unknown_m3: 0.00022158900000000004

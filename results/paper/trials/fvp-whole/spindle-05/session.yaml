@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2894
-attempts: 17
-budget_used_s: 227.44632975246552
-wall_s: 21.489116987999999
+views: 18
+candidates: 2863
+attempts: 18
+budget_used_s: 236.52684903610097
+wall_s: 23.370229014
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 0.00011161800000000001
+final_unknown_m3: 5.9481000000000002e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2746
-attempts: 18
-budget_used_s: 237.12676562498081
-wall_s: 24.167230321000002
+views: 19
+candidates: 2753
+attempts: 19
+budget_used_s: 236.15239909797029
+wall_s: 19.540178926999999
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
-final_unknown_m3: 1.8765000000000001e-05
+final_unknown_m3: 0.00027707400000000004

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2847
+candidates: 2611
 attempts: 18
-budget_used_s: 233.02583617904796
-wall_s: 20.228660746999999
+budget_used_s: 229.58823910575731
+wall_s: 19.041721850999998
 stop_reason: budget
 initial_unknown_m3: 0.00090420300000000012
-final_unknown_m3: 0.000203148
+final_unknown_m3: 4.4226e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2938
+candidates: 2788
 attempts: 18
-budget_used_s: 234.03713872337528
-wall_s: 20.230221564000001
+budget_used_s: 239.65554385345894
+wall_s: 21.442346412999999
 stop_reason: budget
 initial_unknown_m3: 0.0009056340000000001
-final_unknown_m3: 8.6373000000000008e-05
+final_unknown_m3: 5.5323000000000005e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 3102
+views: 18
+candidates: 3067
 attempts: 18
-budget_used_s: 237.89075143820622
-wall_s: 19.295989014
+budget_used_s: 234.008593586757
+wall_s: 20.294539536999999
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 2.7216000000000002e-05
+final_unknown_m3: 0.00032103000000000003

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 19
-candidates: 3249
+candidates: 3443
 attempts: 19
-budget_used_s: 239.89726963737266
-wall_s: 17.228724972999998
+budget_used_s: 231.69589004210039
+wall_s: 21.147454305
 stop_reason: budget
 initial_unknown_m3: 0.00052344900000000005
-final_unknown_m3: 0.00011869200000000001
+final_unknown_m3: 0.000139266

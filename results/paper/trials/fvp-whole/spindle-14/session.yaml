@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 3012
-attempts: 18
-budget_used_s: 233.35088347875467
-wall_s: 18.796432172999999
+views: 19
+candidates: 2911
+attempts: 19
+budget_used_s: 234.31257823925267
+wall_s: 21.848420690000001
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 7.751700000000001e-05
+final_unknown_m3: 0.00019461599999999999

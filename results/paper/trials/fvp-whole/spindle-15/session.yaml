@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2354
+candidates: 2353
 attempts: 18
-budget_used_s: 231.82598269284063
-wall_s: 17.316327694999998
+budget_used_s: 228.24018775727373
+wall_s: 16.511981278
 stop_reason: budget
 initial_unknown_m3: 0.0006580440000000001
-final_unknown_m3: 0.000218376
+final_unknown_m3: 0.000290007

@@ -1,2 +1,2 @@
 budget_s: 120
-views: 8
+views: 10

@@ -1,2 +1,2 @@
 budget_s: 60
-views: 4
+views: 5
