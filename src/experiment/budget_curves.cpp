@@ -42,6 +42,7 @@ CurvePoint pointOf(const std::string& method, double budget,
 // The canvas of a curve plot, px.
 constexpr double kWidth = 640, kHeight = 420;
 constexpr double kLeft = 70, kRight = 150, kTop = 60, kBottom = 55;
+constexpr std::size_t kMaxBands = 3;  // methods whose ±1 std bands a plot still shows legibly
 const char* const kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
@@ -122,6 +123,14 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
   const Axis y{0, value_hi, kHeight - kBottom, kTop};
   const auto clampY = [&](double v) { return y(std::clamp(v, 0.0, value_hi)); };
 
+  std::vector<std::string> methods;
+  for (const CurvePoint& p : points)
+    if (std::find(methods.begin(), methods.end(), p.column.method) == methods.end())
+      methods.push_back(p.column.method);
+  // The bands of more than a few methods overlap into one area that hides
+  // the curves, so past kMaxBands methods each budget's value is a dot.
+  const bool bands = methods.size() <= kMaxBands;
+
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
       << "version=\"1.1\" width=\"" << kWidth << "\" height=\"" << kHeight << "\">\n"
@@ -130,8 +139,8 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
       << "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">"
       << (mp ? "Matched percentage" : "Mean absolute percentage error")
       << " against the time budget</text>\n<text x=\"" << kWidth / 2
-      << "\" y=\"40\" text-anchor=\"middle\" fill=\"#666\">pooled over trials; band: ±1 std "
-      << "of the trials</text>\n";
+      << "\" y=\"40\" text-anchor=\"middle\" fill=\"#666\">pooled over trials"
+      << (bands ? "; band: ±1 std of the trials" : "") << "</text>\n";
   std::vector<double> budgets;  // x ticks: the budgets scored
   for (const CurvePoint& p : points)
     if (std::find(budgets.begin(), budgets.end(), p.budget_s) == budgets.end())
@@ -151,10 +160,6 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
       << (y(0) + y(value_hi)) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
       << (y(0) + y(value_hi)) / 2 << ")\">" << (mp ? "MP (%)" : "MAPE (%)") << "</text>\n";
 
-  std::vector<std::string> methods;
-  for (const CurvePoint& p : points)
-    if (std::find(methods.begin(), methods.end(), p.column.method) == methods.end())
-      methods.push_back(p.column.method);
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const char* colour = kColours[m % std::size(kColours)];
     std::vector<Eigen::Vector3d> curve;  // budget, value, std
@@ -168,8 +173,14 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
     }
     for (auto c = curve.rbegin(); c != curve.rend(); ++c)
       band << x((*c)[0]) << "," << clampY((*c)[1] - (*c)[2]) << " ";
-    svg << "<polygon class=\"band\" points=\"" << band.str() << "\" fill=\"" << colour
-        << "\" fill-opacity=\"0.12\" stroke=\"none\"/>\n<polyline class=\"curve\" "
+    if (bands)
+      svg << "<polygon class=\"band\" points=\"" << band.str() << "\" fill=\"" << colour
+          << "\" fill-opacity=\"0.12\" stroke=\"none\"/>\n";
+    else
+      for (const Eigen::Vector3d& c : curve)
+        svg << "<circle class=\"point\" cx=\"" << x(c[0]) << "\" cy=\"" << clampY(c[1])
+            << "\" r=\"3\" fill=\"" << colour << "\"/>\n";
+    svg << "<polyline class=\"curve\" "
         << "points=\"" << line.str() << "\" fill=\"none\" stroke=\"" << colour
         << "\" stroke-width=\"2\"/>\n<text x=\"" << kWidth - kRight + 12 << "\" y=\""
         << kTop + 18 * m + 4 << "\" fill=\"" << colour << "\">" << escapeXml(methods[m])

@@ -3,7 +3,8 @@
 // variant and budget, the metrics pooled over the trials (as in Table I) and
 // each one's standard deviation over the trials (per-trial metrics, trials
 // where a metric is undefined left out). curves.csv holds them, and
-// curves-<metric>.svg draws one line per variant with a +-1 std band.
+// curves-<metric>.svg draws one line per variant, with a +-1 std band while
+// at most three variants share the plot and a dot per budget past that.
 
 #include <filesystem>
 #include <fvp/experiment/results_table.hpp>
