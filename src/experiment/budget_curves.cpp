@@ -160,21 +160,24 @@ std::string curvesSvg(const std::vector<CurvePoint>& points, const std::string& 
       << (y(0) + y(value_hi)) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
       << (y(0) + y(value_hi)) / 2 << ")\">" << (mp ? "MP (%)" : "MAPE (%)") << "</text>\n";
 
+  // A curve's ±1 std band: along its upper edge, then back along its lower one.
+  const auto bandPoints = [&](const std::vector<Eigen::Vector3d>& curve) {
+    std::ostringstream band;
+    for (const Eigen::Vector3d& c : curve) band << x(c[0]) << "," << clampY(c[1] + c[2]) << " ";
+    for (auto c = curve.rbegin(); c != curve.rend(); ++c)
+      band << x((*c)[0]) << "," << clampY((*c)[1] - (*c)[2]) << " ";
+    return band.str();
+  };
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const char* colour = kColours[m % std::size(kColours)];
     std::vector<Eigen::Vector3d> curve;  // budget, value, std
-    std::ostringstream line, band;
     for (const CurvePoint& p : points)
       if (p.column.method == methods[m] && std::isfinite(value(p)))
         curve.emplace_back(p.budget_s, value(p), std::isfinite(spread(p)) ? spread(p) : 0);
-    for (const Eigen::Vector3d& c : curve) {
-      line << x(c[0]) << "," << clampY(c[1]) << " ";
-      band << x(c[0]) << "," << clampY(c[1] + c[2]) << " ";
-    }
-    for (auto c = curve.rbegin(); c != curve.rend(); ++c)
-      band << x((*c)[0]) << "," << clampY((*c)[1] - (*c)[2]) << " ";
+    std::ostringstream line;
+    for (const Eigen::Vector3d& c : curve) line << x(c[0]) << "," << clampY(c[1]) << " ";
     if (bands)
-      svg << "<polygon class=\"band\" points=\"" << band.str() << "\" fill=\"" << colour
+      svg << "<polygon class=\"band\" points=\"" << bandPoints(curve) << "\" fill=\"" << colour
           << "\" fill-opacity=\"0.12\" stroke=\"none\"/>\n";
     else
       for (const Eigen::Vector3d& c : curve)

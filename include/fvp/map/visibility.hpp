@@ -27,6 +27,7 @@
 // of space not yet seen (any view off the first one's frustum) predicts
 // about exp(-5) of a fruitlet, and the whole-view gain is blind to all but
 // the views already taken.
+//
 // Templates on the map so that a caller can walk any map with DualMap's
 // walkRay interface.
 
@@ -91,10 +92,11 @@ double rayVisibility(const Map& map, const Eigen::Vector3d& origin,
       case VoxelState::Occupied:
         visible = 0;
         return false;
-      case VoxelState::Unknown:
-        if (voxel.t_enter + (voxel.fine ? fine : coarse) > unknown_from)
-          visible *= voxel.fine ? pass_fine : pass_coarse;
+      case VoxelState::Unknown: {
+        const bool in_canopy = voxel.t_enter + (voxel.fine ? fine : coarse) > unknown_from;
+        if (in_canopy) visible *= voxel.fine ? pass_fine : pass_coarse;
         return true;
+      }
       default:
         return true;
     }
