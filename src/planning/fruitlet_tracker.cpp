@@ -31,7 +31,7 @@ std::vector<TrackedDetection> FruitletTracker::addFrame(
     const double radius = std::clamp(d.radius, options_.min_radius, options_.max_radius);
     if (match[i] < 0) {
       d.track = static_cast<int>(tracks_.size());
-      tracks_.push_back({{positions[i], radius}, 0.0, 1});
+      tracks_.push_back({{positions[i], radius}, 0.0, 1, {}});
       continue;
     }
     d.track = match[i];
@@ -56,6 +56,7 @@ void FruitletTracker::mergeOverlapping() {
     a.sphere.radius = std::max(a.sphere.radius, b.sphere.radius);
     a.best_visible = std::max(a.best_visible, b.best_visible);
     a.views += b.views;
+    a.missed.insert(a.missed.end(), b.missed.begin(), b.missed.end());
     merged[gone] = true;
   }
   std::vector<FruitletTrack> kept;
@@ -67,6 +68,13 @@ void FruitletTracker::mergeOverlapping() {
 void FruitletTracker::observe(std::size_t index, double visible) {
   if (index >= tracks_.size()) throw Error("tracker: no track " + std::to_string(index));
   tracks_[index].best_visible = std::max(tracks_[index].best_visible, visible);
+}
+
+void FruitletTracker::compare(std::size_t index, const Eigen::Vector3d& eye, double predicted,
+                              double observed) {
+  if (index >= tracks_.size()) throw Error("tracker: no track " + std::to_string(index));
+  if (!(predicted > 0) || !(observed < predicted)) return;
+  tracks_[index].missed.push_back({eye, (predicted - std::max(0.0, observed)) / predicted});
 }
 
 namespace {

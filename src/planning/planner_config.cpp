@@ -101,6 +101,9 @@ void readWholeView(const YAML::Node& node, WholeViewConfig& w, const std::filesy
   read(node, "view_gain", w.view_gain, Range::closed(0, 1e6), what);
   read(node, "detect_pixels", w.detect_pixels, Range::closed(0, 1e8), what);
   read(node, "region_points", w.region_points, Range::closed(0, 100000), what);
+  double spread_deg = w.missed_view_spread / kDegree;
+  read(node, "missed_view_spread_deg", spread_deg, Range::closed(0, 180), what);
+  w.missed_view_spread = spread_deg * kDegree;
   read(node, "surface_samples", w.visibility.surface_samples, Range::closed(1, 4096), what);
   read(node, "exclusion_margin", w.visibility.exclusion_margin, Range::closed(0, 0.1), what);
 }
@@ -262,6 +265,7 @@ std::string plannerConfigToYaml(const PlannerConfig& c) {
     out << YAML::Key << "view_gain" << YAML::Value << w.view_gain;
     out << YAML::Key << "detect_pixels" << YAML::Value << w.detect_pixels;
     out << YAML::Key << "region_points" << YAML::Value << w.region_points;
+    out << YAML::Key << "missed_view_spread_deg" << YAML::Value << w.missed_view_spread / kDegree;
     out << YAML::Key << "surface_samples" << YAML::Value << w.visibility.surface_samples;
     out << YAML::Key << "exclusion_margin" << YAML::Value << w.visibility.exclusion_margin;
     out << YAML::EndMap;

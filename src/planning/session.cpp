@@ -170,17 +170,27 @@ void SessionState::integrate(CameraFrame frame, StepRecord& record) {
 }
 
 void SessionState::trackFruitlets(const CameraFrame& frame) {
-  const VisibilityOptions& visibility = config.planner.whole_view.visibility;
-  for (const TrackedDetection& d :
-       tracker.addFrame(frame.disparity, frame.mask, frame.pose, config.camera, result.attention)) {
+  const std::vector<TrackedDetection> detections =
+      tracker.addFrame(frame.disparity, frame.mask, frame.pose, config.camera, result.attention);
+  const WholeViewConfig& whole = config.planner.whole_view;
+  // What the map, this frame's scan included, predicts each track shows.
+  auto predicted = [&](std::size_t i) {
+    return visibleFraction(*map, config.camera, frame.pose, tracker.tracks()[i].sphere,
+                           whole.visibility);
+  };
+  std::vector<double> seen(tracker.tracks().size(), 0.0);
+  std::vector<bool> born(tracker.tracks().size(), false);  // started by this frame
+  for (const TrackedDetection& d : detections) {
     const std::size_t i = static_cast<std::size_t>(d.track);
-    const FruitletSphere& sphere = tracker.tracks()[i].sphere;
     // The mask tells what the camera saw of it, the map what stood in front
     // (a first partial view sets the radius itself, so its mask looks whole).
-    tracker.observe(i,
-                    std::min(maskCoverage(d.pixels, d.depth, sphere.radius, config.camera),
-                             visibleFraction(*map, config.camera, frame.pose, sphere, visibility)));
+    seen[i] = maskCoverage(d.pixels, d.depth, tracker.tracks()[i].sphere.radius, config.camera);
+    tracker.observe(i, std::min(seen[i], predicted(i)));
+    born[i] = tracker.tracks()[i].views == 1;
   }
+  if (!(whole.missed_view_spread > 0)) return;
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (!born[i]) tracker.compare(i, frame.pose.translation(), predicted(i), seen[i]);
 }
 
 WholeViewInputs SessionState::wholeViewInputs() const {

@@ -46,6 +46,12 @@ YAML::Node tracksToYaml(const std::vector<FruitletTrack>& tracks) {
     n["radius"] = exact(t.sphere.radius);
     n["best_visible"] = exact(t.best_visible);
     n["views"] = t.views;
+    for (const MissedView& m : t.missed) {
+      YAML::Node miss;
+      miss["eye"] = vector3ToYaml(m.eye);
+      miss["shortfall"] = exact(m.shortfall);
+      n["missed"].push_back(miss);
+    }
     node.push_back(n);
   }
   return node;
@@ -62,6 +68,14 @@ std::vector<FruitletTrack> tracksFromYaml(const YAML::Node& node, const fs::path
     t.views = required<int>(n, "views", file);
     if (!(t.sphere.radius > 0) || !(t.best_visible >= 0 && t.best_visible <= 1) || t.views < 1)
       throw Error(file, "a fruitlet needs radius > 0, best_visible in [0, 1] and views >= 1");
+    if (const YAML::Node missed = n["missed"])
+      for (const YAML::Node& miss : missed) {
+        const MissedView m{requireVector3(miss, "eye", file),
+                           required<double>(miss, "shortfall", file)};
+        if (!(m.shortfall > 0 && m.shortfall <= 1))
+          throw Error(file, "a missed view needs a shortfall in (0, 1]");
+        t.missed.push_back(m);
+      }
     tracks.push_back(t);
   }
   return tracks;

@@ -100,11 +100,43 @@ TEST(FruitletTracker, AHalfHiddenMaskCoversHalfItsDisc) {
   EXPECT_EQ(maskCoverage(0, depth, 0.005, camera()), 0.0);
 }
 
+TEST(FruitletTracker, AViewThatShowedLessThanPredictedIsKeptWithItsShortfall) {
+  FruitletTracker tracker;
+  tracker.setTracks({{{{0, 0, 1}, 0.005}, 0.4, 2, {}}});
+  const Eigen::Vector3d eye(0, -0.4, 1);
+  tracker.compare(0, eye, 0.8, 0.2);  // a quarter of the promise seen: 3/4 short
+  tracker.compare(0, eye, 0.5, 0.0);  // not detected at all: all of it short
+  tracker.compare(0, eye, 0.5, 0.6);  // more than predicted: no miss
+  tracker.compare(0, eye, 0.0, 0.0);  // nothing promised: no miss
+  const std::vector<MissedView>& missed = tracker.tracks()[0].missed;
+  ASSERT_EQ(missed.size(), 2u);
+  EXPECT_DOUBLE_EQ(missed[0].shortfall, 0.75);
+  EXPECT_DOUBLE_EQ(missed[1].shortfall, 1.0);
+  EXPECT_EQ(missed[0].eye, eye);
+  EXPECT_THROW(tracker.compare(1, eye, 0.5, 0.0), Error);
+}
+
+TEST(FruitletTracker, TracksThatMergeKeepTheMissedViewsOfBoth) {
+  // Two tracks 2 mm apart (radii 5 mm) are one fruitlet; the next frame,
+  // empty, merges them first.
+  FruitletTracker tracker;
+  tracker.setTracks({{{{0, 0, 1}, 0.005}, 0.4, 2, {{{0, -0.4, 1}, 0.5}}},
+                     {{{0.002, 0, 1}, 0.005}, 0.2, 1, {{{0.3, -0.3, 1}, 1.0}}}});
+  const cv::Mat disparity(480, 640, CV_32FC1, cv::Scalar(0)),
+      mask(480, 640, CV_16UC1, cv::Scalar(0));
+  tracker.addFrame(disparity, mask, lookAt({0, -0.4, 1}, {0, 0, 1}), camera(), std::nullopt);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const std::vector<MissedView>& missed = tracker.tracks()[0].missed;
+  ASSERT_EQ(missed.size(), 2u);
+  EXPECT_DOUBLE_EQ(missed[0].shortfall, 0.5);
+  EXPECT_DOUBLE_EQ(missed[1].shortfall, 1.0);
+}
+
 TEST(FruitletTracker, FruitletsCsvReadsBackAndRefusesBadRows) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fvp_fruitlets_csv";
   std::filesystem::create_directories(dir);
-  const std::vector<FruitletTrack> tracks = {{{{0.1, -0.2, 1.3}, 0.0052}, 0.93, 4},
-                                             {{{0.0, 0.1, 0.9}, 0.004}, 0.0, 1}};
+  const std::vector<FruitletTrack> tracks = {{{{0.1, -0.2, 1.3}, 0.0052}, 0.93, 4, {}},
+                                             {{{0.0, 0.1, 0.9}, 0.004}, 0.0, 1, {}}};
   writeFruitletsCsv(dir / "fruitlets.csv", tracks);
   const std::vector<FruitletTrack> back = readFruitletsCsv(dir / "fruitlets.csv");
   ASSERT_EQ(back.size(), 2u);

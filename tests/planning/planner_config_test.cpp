@@ -86,6 +86,7 @@ TEST(PlannerConfig, WholeViewConfigLoadsAndRoundTrips) {
   c.whole_view.visibility.unknown_depth = 0.12;
   c.whole_view.detect_pixels = 150;
   c.whole_view.region_points = 12;
+  c.whole_view.missed_view_spread = 0.25;
   const fvp::PlannerConfig back = fvp::parsePlannerConfig(fvp::plannerConfigToYaml(c), "x");
   EXPECT_DOUBLE_EQ(back.whole_view.lambda, 0.25);
   EXPECT_TRUE(back.whole_view.unknown_exploration);
@@ -93,6 +94,7 @@ TEST(PlannerConfig, WholeViewConfigLoadsAndRoundTrips) {
   EXPECT_DOUBLE_EQ(back.whole_view.visibility.unknown_depth, 0.12);
   EXPECT_DOUBLE_EQ(back.whole_view.detect_pixels, 150);
   EXPECT_EQ(back.whole_view.region_points, 12);
+  EXPECT_NEAR(back.whole_view.missed_view_spread, 0.25, 1e-12);
   EXPECT_EQ(back.whole_view.visibility.surface_samples, c.whole_view.visibility.surface_samples);
   // whole_view keys belong to the whole-view planner, and are checked.
   EXPECT_THROW(fvp::parsePlannerConfig("name: x\nsampler: roi_fibonacci\nwhole_view: {lambda: 1}\n",

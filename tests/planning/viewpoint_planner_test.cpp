@@ -139,7 +139,7 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
   // second alone, and every view costs its distance (as seconds) plus 1.
   fvp::WholeViewInputs whole;
   const Eigen::Vector3d hidden = region().center + Eigen::Vector3d(0.02, 0, 0.01);
-  whole.tracks = {{{region().center, 0.006}, 1.0, 3}, {{hidden, 0.005}, 0.3, 3}};
+  whole.tracks = {{{region().center, 0.006}, 1.0, 3, {}}, {{hidden, 0.005}, 0.3, 3, {}}};
   whole.seconds = [&](const fvp::Pose& p) {
     return 1.0 + (p.translation() - current.translation()).norm();
   };
@@ -162,7 +162,7 @@ TEST(ViewpointPlanner, WholeViewAddsViewsAroundUnfinishedFruitletsAndScoresGainP
 TEST(ViewpointPlanner, WholeViewRegionPointsAddACapAroundTheAttentionRegion) {
   fvp::PlannerConfig config = wholeViewConfig();
   fvp::WholeViewInputs whole;
-  whole.tracks = {{{region().center, 0.006}, 1.0, 3}};  // finished: no views of its own
+  whole.tracks = {{{region().center, 0.006}, 1.0, 3, {}}};  // finished: no views of its own
   const std::size_t without = wholeViewRound(config, whole).candidates.size();
   config.whole_view.region_points = 7;
   const fvp::ProposalRound round = wholeViewRound(config, whole);

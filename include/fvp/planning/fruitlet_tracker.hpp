@@ -9,7 +9,8 @@
 // A track keeps its centre (mean of its registered detections), its radius
 // (the largest mask radius over its views, clamped to the fruitlet size
 // range: an occluded view only shrinks the mask) and the best visible share
-// seen so far, v* (WholeViewGain).
+// seen so far, v* (WholeViewGain), and the views that showed less of it than
+// the map predicted (MissedView).
 //
 // The association core is a header template so that it can be tested and
 // reused on bare positions; the image side (masks, disparities) is compiled.
@@ -32,10 +33,19 @@
 
 namespace fvp {
 
+/// A view that showed less of a fruitlet than the map predicted from there:
+/// something the map cannot hold hides it from that side, such as a branch
+/// nearer the camera than the stereo search reaches.
+struct MissedView {
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();  // camera position, world frame
+  double shortfall = 0;  // share of the predicted view that was not seen, (0, 1]
+};
+
 struct FruitletTrack {
   FruitletSphere sphere;
   double best_visible = 0;  // v*: the best visible share of its silhouette seen so far
   int views = 0;            // detections associated with it
+  std::vector<MissedView> missed;
 };
 
 /// A frame's detection as the tracker sees it.
@@ -165,6 +175,9 @@ class FruitletTracker {
 
   /// Raises track `index`'s v* to `visible` when larger.
   void observe(std::size_t index, double visible);
+  /// Records that a view from `eye` showed `observed` of track `index`
+  /// where the map predicted `predicted`; nothing when it showed as much.
+  void compare(std::size_t index, const Eigen::Vector3d& eye, double predicted, double observed);
 
   const std::vector<FruitletTrack>& tracks() const { return tracks_; }
   /// Restores saved tracks (fvp-step).

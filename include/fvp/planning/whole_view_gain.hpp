@@ -20,8 +20,18 @@
 // detect_pixels set, d_i = min(1, predicted mask pixels / detect_pixels), so
 // a view that shows a hidden fruitlet at all counts as much as one that shows
 // a visible one whole; with 0, d_i = v_i(c).
+//
+// The map cannot hold everything that hides a fruitlet: a branch nearer the
+// camera than the stereo search reaches is never mapped, so the view behind
+// it keeps its promise and the planner returns to it. A view that showed less
+// than predicted is kept with its track (MissedView), and with
+// missed_view_spread > 0 each such view scales v_i(c) by
+// 1 - shortfall * exp(-theta^2 / (2 spread^2)), theta the angle at the
+// fruitlet between c's camera and the missed view's: the views beside a miss
+// are trusted less, the far side not at all less.
 
 #include <algorithm>
+#include <cmath>
 #include <fvp/map/visibility.hpp>
 #include <fvp/planning/fruitlet_tracker.hpp>
 #include <vector>
@@ -41,6 +51,8 @@ struct WholeViewConfig {
   /// Candidates on the cap around the Attention Region added to each round,
   /// so that sides no fruitlet's own samples reach can be scored too.
   int region_points = 0;
+  /// Angular reach (radians) of a missed view's distrust; 0 keeps none.
+  double missed_view_spread = 0;
   VisibilityOptions visibility;
 };
 
@@ -55,7 +67,23 @@ inline double detectionCredit(double visible, double radius, double depth, doubl
   return std::min(1.0, pixels / detect_pixels);
 }
 
-/// sum_i max(0, v_i(pose) - v_i*) + view_gain * sum_{views_i < min_views} d_i(pose).
+/// The share of a predicted view of `track` from `eye` that its missed views
+/// leave: the product over them of 1 - shortfall * exp(-theta^2 / (2 spread^2)).
+inline double missedViewTrust(const FruitletTrack& track, const Eigen::Vector3d& eye,
+                              double spread) {
+  if (!(spread > 0)) return 1;
+  const Eigen::Vector3d to_eye = eye - track.sphere.centre;
+  double trust = 1;
+  for (const MissedView& m : track.missed) {
+    const Eigen::Vector3d to_miss = m.eye - track.sphere.centre;
+    const double theta = std::atan2(to_eye.cross(to_miss).norm(), to_eye.dot(to_miss));
+    trust *= 1 - m.shortfall * std::exp(-theta * theta / (2 * spread * spread));
+  }
+  return trust;
+}
+
+/// sum_i max(0, v_i(pose) - v_i*) + view_gain * sum_{views_i < min_views} d_i(pose),
+/// each v_i scaled by missedViewTrust.
 template <class Map>
 double wholeViewGain(const Map& map, const StereoCamera& camera, const Pose& pose,
                      const std::vector<FruitletTrack>& tracks, const WholeViewConfig& config) {
@@ -63,7 +91,8 @@ double wholeViewGain(const Map& map, const StereoCamera& camera, const Pose& pos
   for (const FruitletTrack& t : tracks) {
     const bool needs_views = t.views < config.min_views;
     if (t.best_visible >= 1 && !needs_views) continue;
-    const double v = visibleFraction(map, camera, pose, t.sphere, config.visibility);
+    const double v = visibleFraction(map, camera, pose, t.sphere, config.visibility) *
+                     missedViewTrust(t, pose.translation(), config.missed_view_spread);
     gain += std::max(0.0, v - t.best_visible);
     if (needs_views) {
       const double depth = (t.sphere.centre - pose.translation()).norm();
