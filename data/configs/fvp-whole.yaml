@@ -31,6 +31,7 @@ whole_view:
   whole_threshold: 0.9        # sizing's whole-view fill gate is 0.9
   unknown_free_path: 0.03     # canopy not yet seen: exp(-s / 0.03 m) through a voxel of edge s
   unknown_depth: 0.10         # ... but only 10 cm in front of a fruitlet: beyond is open air (chosen on seed 9401)
+  missed_view_spread_deg: 15  # a view that showed less than the map predicted makes those within ~15 deg promise less (seeds 9201, 9301, 9401)
   min_views: 3                # frames sizing's association needs
   view_gain: 0.5
   surface_samples: 24
