@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2741
-attempts: 19
-budget_used_s: 232.67774732139972
-wall_s: 21.705234570999998
+views: 17
+candidates: 2706
+attempts: 17
+budget_used_s: 239.62431109294616
+wall_s: 35.399471319
 stop_reason: budget
 initial_unknown_m3: 0.000905283
-final_unknown_m3: 0.00030248100000000006
+final_unknown_m3: 0.00013942800000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2548
-attempts: 18
-budget_used_s: 230.3956050006702
-wall_s: 20.047613697999999
+views: 17
+candidates: 2350
+attempts: 17
+budget_used_s: 230.66226852576213
+wall_s: 36.284125613
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 0.00034703099999999998
+final_unknown_m3: 0.00025917300000000002

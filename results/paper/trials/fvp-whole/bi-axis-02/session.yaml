@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3106
-attempts: 19
-budget_used_s: 230.5656985715749
-wall_s: 18.117994399000001
+views: 16
+candidates: 2468
+attempts: 17
+budget_used_s: 228.22371898256159
+wall_s: 20.411892224999999
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 0.000139104
+final_unknown_m3: 3.6233999999999999e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2783
+candidates: 2575
 attempts: 18
-budget_used_s: 231.05203175872188
-wall_s: 27.823631184
+budget_used_s: 239.62096879981095
+wall_s: 26.036108291000001
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
-final_unknown_m3: 0.00056178900000000004
+final_unknown_m3: 0.000177768

@@ -44,8 +44,8 @@ joint_limits:
 views: 17
 candidates: 2286
 attempts: 18
-budget_used_s: 230.47806912251301
-wall_s: 24.216689733999999
+budget_used_s: 231.20120747051308
+wall_s: 24.436926783000001
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
 final_unknown_m3: 4.4873999999999998e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2448
-attempts: 18
-budget_used_s: 230.40863060129027
-wall_s: 17.316204955
+views: 16
+candidates: 2151
+attempts: 16
+budget_used_s: 226.57013896726585
+wall_s: 23.200020148
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
-final_unknown_m3: 2.2518000000000004e-05
+final_unknown_m3: 1.6280999999999999e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3097
-attempts: 19
-budget_used_s: 236.5495273715984
-wall_s: 19.492614986
+views: 16
+candidates: 2350
+attempts: 17
+budget_used_s: 235.9368649701855
+wall_s: 25.695638860999999
 stop_reason: budget
 initial_unknown_m3: 0.00090487800000000002
-final_unknown_m3: 0.00010395000000000001
+final_unknown_m3: 1.4364000000000002e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2372
-attempts: 18
-budget_used_s: 236.84200372539019
-wall_s: 17.630289953999998
+views: 17
+candidates: 2250
+attempts: 17
+budget_used_s: 231.3180597965486
+wall_s: 24.886016133999998
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 4.6683000000000007e-05
+final_unknown_m3: 3.8798999999999999e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2662
-attempts: 20
-budget_used_s: 238.51123834550015
-wall_s: 24.649482689999999
+views: 17
+candidates: 2443
+attempts: 17
+budget_used_s: 234.46586615923121
+wall_s: 23.721907633000001
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.000195534
+final_unknown_m3: 7.6787999999999997e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2799
-attempts: 19
-budget_used_s: 236.17449216201382
-wall_s: 23.6662599
+views: 17
+candidates: 2414
+attempts: 17
+budget_used_s: 232.56143218920465
+wall_s: 18.018012613
 stop_reason: budget
 initial_unknown_m3: 0.00090433799999999997
-final_unknown_m3: 0.00026986499999999999
+final_unknown_m3: 4.6710000000000005e-05

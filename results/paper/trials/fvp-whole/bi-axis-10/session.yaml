@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2453
+candidates: 2435
 attempts: 18
-budget_used_s: 236.98461863357377
-wall_s: 19.101810368999999
+budget_used_s: 233.00624386954266
+wall_s: 19.394901157
 stop_reason: budget
 initial_unknown_m3: 0.0009042840000000001
-final_unknown_m3: 9.7335000000000002e-05
+final_unknown_m3: 7.3629000000000009e-05

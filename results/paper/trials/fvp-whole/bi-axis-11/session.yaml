@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2653
-attempts: 19
-budget_used_s: 231.78030873953162
-wall_s: 21.67608165
+views: 16
+candidates: 2278
+attempts: 16
+budget_used_s: 233.96738082715615
+wall_s: 19.410100242999999
 stop_reason: budget
 initial_unknown_m3: 0.00090477000000000005
-final_unknown_m3: 0.000160839
+final_unknown_m3: 2.1087e-05

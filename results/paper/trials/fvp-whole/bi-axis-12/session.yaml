@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2321
-attempts: 17
-budget_used_s: 228.16790946768225
-wall_s: 22.171128174
+views: 16
+candidates: 2210
+attempts: 16
+budget_used_s: 223.92007885440265
+wall_s: 17.690441409999998
 stop_reason: budget
 initial_unknown_m3: 0.00090514800000000015
-final_unknown_m3: 6.6014999999999997e-05
+final_unknown_m3: 4.3226999999999998e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2644
-attempts: 18
-budget_used_s: 231.71384504871878
-wall_s: 20.180278355999999
+views: 16
+candidates: 2354
+attempts: 16
+budget_used_s: 230.12585542178505
+wall_s: 16.103438919999999
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00022445100000000002
+final_unknown_m3: 8.0081999999999997e-05

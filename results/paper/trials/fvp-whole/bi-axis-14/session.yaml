@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 17
-candidates: 2554
-attempts: 23
-budget_used_s: 232.94927787558731
-wall_s: 25.896597497999998
+views: 16
+candidates: 2443
+attempts: 22
+budget_used_s: 230.02296162219125
+wall_s: 22.936643238999999
 stop_reason: budget
 initial_unknown_m3: 0.00090431100000000009
-final_unknown_m3: 8.6589000000000007e-05
+final_unknown_m3: 6.7068000000000002e-05

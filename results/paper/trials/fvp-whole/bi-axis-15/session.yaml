@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2746
-attempts: 18
-budget_used_s: 234.01025699522546
-wall_s: 21.020647379
+views: 16
+candidates: 2636
+attempts: 16
+budget_used_s: 229.74643084161605
+wall_s: 16.741875001
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 0.000349191
+final_unknown_m3: 0.00028428299999999997

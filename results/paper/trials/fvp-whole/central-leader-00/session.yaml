@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3641
-attempts: 20
-budget_used_s: 237.13686920906247
-wall_s: 27.059634569
+views: 15
+candidates: 2387
+attempts: 15
+budget_used_s: 227.23471748697003
+wall_s: 24.689725414000002
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00037727100000000004
+final_unknown_m3: 0.000157221

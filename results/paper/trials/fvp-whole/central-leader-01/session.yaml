@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2921
-attempts: 18
-budget_used_s: 230.5050407193869
-wall_s: 24.596319276999999
+views: 16
+candidates: 2736
+attempts: 16
+budget_used_s: 231.28843349832272
+wall_s: 41.959331024000001
 stop_reason: budget
 initial_unknown_m3: 0.000904257
-final_unknown_m3: 5.3406000000000003e-05
+final_unknown_m3: 2.3706e-05

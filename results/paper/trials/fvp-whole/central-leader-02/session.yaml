@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2879
-attempts: 19
-budget_used_s: 238.15365594622804
-wall_s: 19.012611020000001
+views: 16
+candidates: 2342
+attempts: 16
+budget_used_s: 221.87879546174173
+wall_s: 20.040351511000001
 stop_reason: budget
 initial_unknown_m3: 0.00090339299999999995
-final_unknown_m3: 0.00021437999999999999
+final_unknown_m3: 4.0149000000000005e-05

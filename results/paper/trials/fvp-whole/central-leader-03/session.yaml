@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 18
-candidates: 2453
+candidates: 2454
 attempts: 18
-budget_used_s: 230.45656518816529
-wall_s: 29.946117793999999
+budget_used_s: 237.56396926219472
+wall_s: 27.090823456999999
 stop_reason: budget
 initial_unknown_m3: 0.00090533700000000009
-final_unknown_m3: 2.5461000000000006e-05
+final_unknown_m3: 2.4813000000000001e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3329
-attempts: 19
-budget_used_s: 239.04667072345529
-wall_s: 35.288695945000001
+views: 16
+candidates: 2868
+attempts: 16
+budget_used_s: 230.20925066958284
+wall_s: 25.312504086000001
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 7.2063000000000004e-05
+final_unknown_m3: 3.8286000000000006e-05

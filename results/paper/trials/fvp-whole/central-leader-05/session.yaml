@@ -44,8 +44,8 @@ joint_limits:
 views: 18
 candidates: 2383
 attempts: 19
-budget_used_s: 237.40878811799462
-wall_s: 18.283503125999999
+budget_used_s: 238.04140477399457
+wall_s: 27.608943649
 stop_reason: budget
 initial_unknown_m3: 0.00090447300000000004
 final_unknown_m3: 0.000100332

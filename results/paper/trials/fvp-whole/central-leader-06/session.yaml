@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2579
-attempts: 18
-budget_used_s: 228.33297744573542
-wall_s: 19.37313576
+views: 16
+candidates: 2530
+attempts: 16
+budget_used_s: 236.32636645729454
+wall_s: 25.344976426999999
 stop_reason: budget
 initial_unknown_m3: 0.00090412199999999993
-final_unknown_m3: 0.00011472299999999999
+final_unknown_m3: 5.5080000000000008e-05

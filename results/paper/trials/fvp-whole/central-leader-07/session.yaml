@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3503
-attempts: 19
-budget_used_s: 234.0127242978306
-wall_s: 20.840507156000001
+views: 16
+candidates: 2915
+attempts: 16
+budget_used_s: 231.87745468326978
+wall_s: 25.956142982999999
 stop_reason: budget
 initial_unknown_m3: 0.00090409500000000005
-final_unknown_m3: 0.000286092
+final_unknown_m3: 1.3500000000000001e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3609
-attempts: 19
-budget_used_s: 235.93860191866182
-wall_s: 19.283716071000001
+views: 16
+candidates: 3275
+attempts: 16
+budget_used_s: 237.69751097548863
+wall_s: 24.307519817999999
 stop_reason: budget
 initial_unknown_m3: 0.00090506700000000018
-final_unknown_m3: 0.00035545499999999996
+final_unknown_m3: 0.00014660999999999998

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2677
-attempts: 18
-budget_used_s: 226.65920918267682
-wall_s: 20.572258400999999
+views: 16
+candidates: 2547
+attempts: 16
+budget_used_s: 228.85162404637657
+wall_s: 18.471561755
 stop_reason: budget
 initial_unknown_m3: 0.00090452700000000013
-final_unknown_m3: 0.00022199400000000002
+final_unknown_m3: 0.00013643100000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2515
-attempts: 18
-budget_used_s: 232.38381322856461
-wall_s: 22.254817432999999
+views: 17
+candidates: 2330
+attempts: 17
+budget_used_s: 233.28698628422939
+wall_s: 20.511400539
 stop_reason: budget
 initial_unknown_m3: 0.000904581
-final_unknown_m3: 7.6113000000000008e-05
+final_unknown_m3: 6.9849000000000002e-05

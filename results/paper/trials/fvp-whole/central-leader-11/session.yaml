@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 20
-candidates: 3589
-attempts: 19
-budget_used_s: 240.04942498407988
-wall_s: 23.792617120999999
+views: 17
+candidates: 2419
+attempts: 17
+budget_used_s: 227.96763996466933
+wall_s: 19.193215065
 stop_reason: budget
 initial_unknown_m3: 0.00090409500000000005
-final_unknown_m3: 0.00047503800000000006
+final_unknown_m3: 0.00018786599999999999

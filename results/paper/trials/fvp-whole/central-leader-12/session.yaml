@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2294
-attempts: 18
-budget_used_s: 230.42888260037475
-wall_s: 18.472356217000002
+views: 17
+candidates: 1726
+attempts: 17
+budget_used_s: 234.86396849210257
+wall_s: 18.544164156000001
 stop_reason: budget
 initial_unknown_m3: 0.00090536399999999997
-final_unknown_m3: 0.00040878000000000008
+final_unknown_m3: 0.00016065000000000003

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2963
-attempts: 18
-budget_used_s: 224.40568883336243
-wall_s: 23.812347583000001
+views: 17
+candidates: 2725
+attempts: 17
+budget_used_s: 239.68284810745186
+wall_s: 18.771483729
 stop_reason: budget
 initial_unknown_m3: 0.00090512100000000005
-final_unknown_m3: 0.00012152700000000002
+final_unknown_m3: 5.6969999999999998e-05

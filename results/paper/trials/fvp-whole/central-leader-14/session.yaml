@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2516
-attempts: 18
-budget_used_s: 232.42894993635605
-wall_s: 19.894517070999999
+views: 17
+candidates: 2308
+attempts: 17
+budget_used_s: 228.47600768942857
+wall_s: 16.493995746
 stop_reason: budget
 initial_unknown_m3: 0.00090574200000000007
-final_unknown_m3: 0.00018262800000000003
+final_unknown_m3: 0.00022177800000000003

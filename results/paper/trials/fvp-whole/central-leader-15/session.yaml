@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2820
-attempts: 19
-budget_used_s: 239.93435605214191
-wall_s: 23.344301514000001
+views: 17
+candidates: 2475
+attempts: 17
+budget_used_s: 227.47457118544253
+wall_s: 18.310287670000001
 stop_reason: budget
 initial_unknown_m3: 0.000905607
-final_unknown_m3: 0.00017892900000000001
+final_unknown_m3: 5.5269000000000009e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2747
-attempts: 19
-budget_used_s: 236.08006994824939
-wall_s: 19.999178216000001
+views: 16
+candidates: 2422
+attempts: 16
+budget_used_s: 229.20860972361834
+wall_s: 23.562339796
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00028090800000000001
+final_unknown_m3: 9.4176000000000014e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3235
-attempts: 19
-budget_used_s: 236.28764300504713
-wall_s: 20.314874941999999
+views: 16
+candidates: 2866
+attempts: 16
+budget_used_s: 233.64204319380724
+wall_s: 36.287661534999998
 stop_reason: budget
 initial_unknown_m3: 0.00090485100000000014
-final_unknown_m3: 0.00020179800000000002
+final_unknown_m3: 4.5009000000000002e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2454
-attempts: 18
-budget_used_s: 228.24525820688652
-wall_s: 18.441386377000001
+views: 17
+candidates: 2342
+attempts: 17
+budget_used_s: 228.2192196889612
+wall_s: 22.854652263999998
 stop_reason: budget
 initial_unknown_m3: 0.00090423000000000001
-final_unknown_m3: 5.7969e-05
+final_unknown_m3: 3.9285000000000001e-05

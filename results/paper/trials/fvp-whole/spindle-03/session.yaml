@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2637
-attempts: 18
-budget_used_s: 228.22418314332268
-wall_s: 17.416394828000001
+views: 16
+candidates: 2301
+attempts: 16
+budget_used_s: 236.06941122364373
+wall_s: 18.351018682999999
 stop_reason: budget
 initial_unknown_m3: 0.00090549900000000004
-final_unknown_m3: 5.7213000000000003e-05
+final_unknown_m3: 2.8809000000000001e-05

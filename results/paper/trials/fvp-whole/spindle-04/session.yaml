@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2905
-attempts: 18
-budget_used_s: 233.46904413338427
-wall_s: 29.017541883
+views: 16
+candidates: 2693
+attempts: 16
+budget_used_s: 231.0341900516388
+wall_s: 23.788765408
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 0.00022158900000000004
+final_unknown_m3: 5.4188999999999999e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3644
-attempts: 19
-budget_used_s: 234.51326273134987
-wall_s: 19.139077557
+views: 17
+candidates: 3029
+attempts: 17
+budget_used_s: 239.26360672776872
+wall_s: 24.402537712000001
 stop_reason: budget
 initial_unknown_m3: 0.00071909100000000004
-final_unknown_m3: 0.00030466800000000002
+final_unknown_m3: 9.5175000000000009e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2753
-attempts: 19
-budget_used_s: 236.15239909797029
-wall_s: 19.540178926999999
+views: 17
+candidates: 2389
+attempts: 17
+budget_used_s: 234.04360935457004
+wall_s: 25.749678041999999
 stop_reason: budget
 initial_unknown_m3: 0.00090444600000000016
-final_unknown_m3: 0.00027707400000000004
+final_unknown_m3: 2.4948000000000002e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2611
-attempts: 18
-budget_used_s: 229.58823910575731
-wall_s: 19.041721850999998
+views: 16
+candidates: 2422
+attempts: 16
+budget_used_s: 224.96403313292714
+wall_s: 25.375826970999999
 stop_reason: budget
 initial_unknown_m3: 0.00090420300000000012
-final_unknown_m3: 4.4226e-05
+final_unknown_m3: 2.8512000000000001e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2678
-attempts: 19
-budget_used_s: 236.13299974660717
-wall_s: 20.347843638000001
+views: 16
+candidates: 2360
+attempts: 16
+budget_used_s: 236.51354429335095
+wall_s: 20.873114775000001
 stop_reason: budget
 initial_unknown_m3: 0.000905607
-final_unknown_m3: 0.00050743800000000003
+final_unknown_m3: 0.00033069600000000001

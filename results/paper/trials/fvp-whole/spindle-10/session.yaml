@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 2788
-attempts: 18
-budget_used_s: 239.65554385345894
-wall_s: 21.442346412999999
+views: 16
+candidates: 2495
+attempts: 16
+budget_used_s: 225.23263409601702
+wall_s: 17.948093240999999
 stop_reason: budget
 initial_unknown_m3: 0.0009056340000000001
-final_unknown_m3: 5.5323000000000005e-05
+final_unknown_m3: 0.000120528

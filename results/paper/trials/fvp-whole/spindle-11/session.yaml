@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 18
-candidates: 3067
-attempts: 18
-budget_used_s: 234.008593586757
-wall_s: 20.294539536999999
+views: 17
+candidates: 3052
+attempts: 17
+budget_used_s: 239.78996967151039
+wall_s: 19.853270524999999
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00032103000000000003
+final_unknown_m3: 0.000284553

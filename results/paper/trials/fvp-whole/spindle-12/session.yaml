@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 3443
-attempts: 19
-budget_used_s: 231.69589004210039
-wall_s: 21.147454305
+views: 16
+candidates: 3526
+attempts: 16
+budget_used_s: 234.51312421786213
+wall_s: 18.836169799
 stop_reason: budget
 initial_unknown_m3: 0.00052344900000000005
-final_unknown_m3: 0.000139266
+final_unknown_m3: 2.2734000000000003e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2589
-attempts: 19
-budget_used_s: 237.7799993982035
-wall_s: 21.949689959000001
+views: 18
+candidates: 2500
+attempts: 18
+budget_used_s: 227.2900400618243
+wall_s: 18.784262978000001
 stop_reason: budget
 initial_unknown_m3: 0.00090441899999999995
-final_unknown_m3: 0.00012960000000000001
+final_unknown_m3: 0.000130572

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 19
-candidates: 2911
-attempts: 19
-budget_used_s: 234.31257823925267
-wall_s: 21.848420690000001
+views: 16
+candidates: 2573
+attempts: 16
+budget_used_s: 236.75622025652342
+wall_s: 16.684757028
 stop_reason: budget
 initial_unknown_m3: 0.00090417600000000002
-final_unknown_m3: 0.00019461599999999999
+final_unknown_m3: 2.6891999999999999e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 18
 candidates: 2353
 attempts: 18
-budget_used_s: 228.24018775727373
-wall_s: 16.511981278
+budget_used_s: 228.04275590827359
+wall_s: 14.688614074
 stop_reason: budget
 initial_unknown_m3: 0.0006580440000000001
 final_unknown_m3: 0.000290007

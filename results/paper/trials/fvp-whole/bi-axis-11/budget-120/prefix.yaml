@@ -1,2 +1,2 @@
 budget_s: 120
-views: 10
+views: 8

@@ -1,2 +1,2 @@
 budget_s: 120
-views: 9
+views: 8
