@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1088
 attempts: 9
-budget_used_s: 114.12795287539205
-wall_s: 10.698958639000001
+budget_used_s: 114.06310130139202
+wall_s: 10.170709644
 stop_reason: budget
 initial_unknown_m3: 0.00090401399999999997
 final_unknown_m3: 0.00031371300000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1220
 attempts: 9
-budget_used_s: 111.07247039119449
-wall_s: 9.7566800899999997
+budget_used_s: 110.93616420319444
+wall_s: 8.9057292320000006
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
 final_unknown_m3: 0.00048087000000000005

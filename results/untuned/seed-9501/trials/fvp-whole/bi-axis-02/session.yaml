@@ -44,8 +44,8 @@ joint_limits:
 views: 8
 candidates: 1087
 attempts: 8
-budget_used_s: 108.18390080201456
-wall_s: 11.528215034
+budget_used_s: 108.03315824401453
+wall_s: 9.1638457459999998
 stop_reason: budget
 initial_unknown_m3: 0.00090558000000000012
 final_unknown_m3: 7.0146000000000016e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1612
-attempts: 9
-budget_used_s: 106.419393232857
-wall_s: 11.374994553000001
+views: 8
+candidates: 1543
+attempts: 8
+budget_used_s: 110.88369268238296
+wall_s: 10.213046204999999
 stop_reason: budget
 initial_unknown_m3: 0.00090593100000000012
-final_unknown_m3: 0.00045165599999999999
+final_unknown_m3: 0.00013232700000000001

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1438
+candidates: 1358
 attempts: 9
-budget_used_s: 114.57735677165681
-wall_s: 10.377081366000001
+budget_used_s: 120.22274176776955
+wall_s: 10.912717605999999
 stop_reason: budget
 initial_unknown_m3: 0.00090471600000000007
-final_unknown_m3: 0.000397737
+final_unknown_m3: 0.00015281999999999999

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1254
-attempts: 9
-budget_used_s: 113.68553876590232
-wall_s: 11.121880492000001
+views: 8
+candidates: 1110
+attempts: 8
+budget_used_s: 108.45009774070112
+wall_s: 10.139838080000001
 stop_reason: budget
 initial_unknown_m3: 0.00090547200000000016
-final_unknown_m3: 0.00034757100000000002
+final_unknown_m3: 0.00030158999999999996

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1342
-attempts: 9
-budget_used_s: 110.43577807956498
-wall_s: 11.930355885000001
+views: 8
+candidates: 1264
+attempts: 8
+budget_used_s: 111.20092274545983
+wall_s: 9.2676203439999991
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 0.00025825500000000004
+final_unknown_m3: 0.00014258700000000001

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1423
+candidates: 1484
 attempts: 9
-budget_used_s: 109.74505532049508
-wall_s: 10.582646032
+budget_used_s: 117.38153744943661
+wall_s: 9.7312615489999992
 stop_reason: budget
 initial_unknown_m3: 0.000904581
-final_unknown_m3: 0.00045022499999999995
+final_unknown_m3: 0.000335664

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1428
-attempts: 9
-budget_used_s: 110.97652423503305
-wall_s: 12.13660864
+views: 8
+candidates: 1260
+attempts: 8
+budget_used_s: 106.67417147805386
+wall_s: 10.455414457
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 0.00016148700000000001
+final_unknown_m3: 0.00013645800000000003

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1350
-attempts: 9
-budget_used_s: 112.41663327578713
-wall_s: 31.721684484000001
+views: 8
+candidates: 1201
+attempts: 8
+budget_used_s: 110.56431855143737
+wall_s: 28.217399452999999
 stop_reason: budget
 initial_unknown_m3: 0.00090398700000000008
-final_unknown_m3: 0.00052412400000000005
+final_unknown_m3: 0.00024840000000000002

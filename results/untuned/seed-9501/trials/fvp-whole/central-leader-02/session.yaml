@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1199
 attempts: 9
-budget_used_s: 114.86866182019438
-wall_s: 10.826764517000001
+budget_used_s: 114.85725097519435
+wall_s: 11.067788069000001
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
 final_unknown_m3: 0.000266598

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1275
-attempts: 9
-budget_used_s: 115.76147758957366
-wall_s: 12.554017308000001
+views: 8
+candidates: 1155
+attempts: 8
+budget_used_s: 109.29971671798005
+wall_s: 10.484418816
 stop_reason: budget
 initial_unknown_m3: 0.00090463499999999999
-final_unknown_m3: 9.1611000000000001e-05
+final_unknown_m3: 3.078e-05

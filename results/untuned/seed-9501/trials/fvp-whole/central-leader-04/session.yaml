@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1341
 attempts: 9
-budget_used_s: 115.1615656221105
-wall_s: 13.409683031
+budget_used_s: 115.09317116611054
+wall_s: 11.980587447
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
 final_unknown_m3: 6.0831000000000001e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1405
-attempts: 9
-budget_used_s: 109.45219682950315
-wall_s: 11.131211656
+views: 8
+candidates: 1255
+attempts: 8
+budget_used_s: 107.35765184184314
+wall_s: 10.475114443000001
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 0.00073850399999999996
+final_unknown_m3: 0.000656991

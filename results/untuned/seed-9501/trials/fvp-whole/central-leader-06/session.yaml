@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1510
-attempts: 9
-budget_used_s: 111.28371087126405
-wall_s: 12.368851086999999
+views: 8
+candidates: 1248
+attempts: 8
+budget_used_s: 113.7354969292154
+wall_s: 9.4571138739999991
 stop_reason: budget
 initial_unknown_m3: 0.00090490500000000001
-final_unknown_m3: 0.00047935800000000004
+final_unknown_m3: 0.00016839900000000004

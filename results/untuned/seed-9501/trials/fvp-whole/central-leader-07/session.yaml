@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1464
-attempts: 9
-budget_used_s: 109.03611655869322
-wall_s: 13.004315480000001
+views: 8
+candidates: 1302
+attempts: 8
+budget_used_s: 106.38772047668041
+wall_s: 10.594785483000001
 stop_reason: budget
 initial_unknown_m3: 0.00090414900000000003
-final_unknown_m3: 0.000282501
+final_unknown_m3: 0.00031527899999999996

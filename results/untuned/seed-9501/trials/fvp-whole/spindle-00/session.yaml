@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1549
-attempts: 9
-budget_used_s: 113.67254352473029
-wall_s: 10.079015305
+views: 8
+candidates: 1373
+attempts: 8
+budget_used_s: 106.87336724165247
+wall_s: 9.0853124940000001
 stop_reason: budget
 initial_unknown_m3: 0.00090436500000000007
-final_unknown_m3: 0.00051151500000000004
+final_unknown_m3: 0.00043983000000000005

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1303
 attempts: 9
-budget_used_s: 117.82723185214476
-wall_s: 11.042825466
+budget_used_s: 117.77415935714475
+wall_s: 10.323904808
 stop_reason: budget
 initial_unknown_m3: 0.00090385200000000002
 final_unknown_m3: 0.00020098800000000001

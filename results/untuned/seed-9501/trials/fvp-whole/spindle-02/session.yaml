@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1447
-attempts: 9
-budget_used_s: 115.40388705265923
-wall_s: 12.675134922
+views: 8
+candidates: 1272
+attempts: 8
+budget_used_s: 110.8284296658238
+wall_s: 9.0771089949999997
 stop_reason: budget
 initial_unknown_m3: 0.00090436500000000007
-final_unknown_m3: 0.00025733700000000001
+final_unknown_m3: 0.00016410600000000002

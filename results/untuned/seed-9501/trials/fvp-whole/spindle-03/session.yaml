@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1421
-attempts: 9
-budget_used_s: 112.31963824563712
-wall_s: 10.781836030999999
+views: 8
+candidates: 1237
+attempts: 8
+budget_used_s: 108.06893175049717
+wall_s: 8.2899136369999997
 stop_reason: budget
 initial_unknown_m3: 0.00090455400000000001
-final_unknown_m3: 0.00070091999999999995
+final_unknown_m3: 0.00056486700000000004

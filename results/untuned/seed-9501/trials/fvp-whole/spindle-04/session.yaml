@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1279
 attempts: 9
-budget_used_s: 116.65485673402272
-wall_s: 11.974525106
+budget_used_s: 119.9392442956011
+wall_s: 9.6419226039999995
 stop_reason: budget
 initial_unknown_m3: 0.00090431100000000009
-final_unknown_m3: 0.00049680000000000004
+final_unknown_m3: 0.00038515499999999998

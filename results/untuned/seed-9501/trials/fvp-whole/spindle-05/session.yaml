@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1571
-attempts: 9
-budget_used_s: 113.20901967544887
-wall_s: 9.8911949809999999
+views: 8
+candidates: 1469
+attempts: 8
+budget_used_s: 113.1490464635628
+wall_s: 9.0987608980000001
 stop_reason: budget
 initial_unknown_m3: 0.00090450000000000003
-final_unknown_m3: 0.00026748900000000004
+final_unknown_m3: 9.8334000000000011e-05

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1208
 attempts: 9
-budget_used_s: 116.22003652228459
-wall_s: 11.021108061
+budget_used_s: 116.0708554472846
+wall_s: 9.2603467049999999
 stop_reason: budget
 initial_unknown_m3: 0.00090520200000000002
 final_unknown_m3: 0.00021996900000000001

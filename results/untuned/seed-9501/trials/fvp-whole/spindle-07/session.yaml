@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1358
-attempts: 9
-budget_used_s: 111.65765107424004
-wall_s: 11.280621675000001
+views: 8
+candidates: 1190
+attempts: 8
+budget_used_s: 106.15611571295014
+wall_s: 8.7451361930000004
 stop_reason: budget
 initial_unknown_m3: 0.00090512100000000005
-final_unknown_m3: 0.00036163800000000006
+final_unknown_m3: 0.00030512699999999998

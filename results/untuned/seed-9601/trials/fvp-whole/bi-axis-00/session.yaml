@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1368
-attempts: 9
-budget_used_s: 112.67106576986379
-wall_s: 15.340686204000001
+views: 8
+candidates: 1208
+attempts: 8
+budget_used_s: 108.3695052337968
+wall_s: 11.286454268
 stop_reason: budget
 initial_unknown_m3: 0.00052415100000000004
-final_unknown_m3: 6.8337000000000007e-05
+final_unknown_m3: 4.8006000000000008e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1326
+candidates: 1334
 attempts: 9
-budget_used_s: 115.5145976999649
-wall_s: 17.212718738
+budget_used_s: 118.98967189050389
+wall_s: 20.378107463999999
 stop_reason: budget
 initial_unknown_m3: 0.00090412199999999993
-final_unknown_m3: 0.000361314
+final_unknown_m3: 0.00035029800000000003

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1637
-attempts: 9
-budget_used_s: 114.86561396521866
-wall_s: 12.807935119
+views: 8
+candidates: 1435
+attempts: 8
+budget_used_s: 110.82811296600998
+wall_s: 16.065553652999998
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 0.00051723900000000007
+final_unknown_m3: 0.00039846599999999999

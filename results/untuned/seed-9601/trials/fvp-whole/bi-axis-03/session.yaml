@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1535
-attempts: 9
-budget_used_s: 115.8559622409405
-wall_s: 11.383246001
+views: 8
+candidates: 1365
+attempts: 8
+budget_used_s: 111.31679189920897
+wall_s: 17.037936205000001
 stop_reason: budget
 initial_unknown_m3: 0.00090493200000000011
-final_unknown_m3: 0.00026784000000000004
+final_unknown_m3: 0.00023147100000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1198
 attempts: 9
-budget_used_s: 111.09350977202521
-wall_s: 11.753780138
+budget_used_s: 110.96538246202526
+wall_s: 13.847734157
 stop_reason: budget
 initial_unknown_m3: 0.00090490500000000001
 final_unknown_m3: 0.00049723200000000012

@@ -44,8 +44,8 @@ joint_limits:
 views: 8
 candidates: 1208
 attempts: 8
-budget_used_s: 105.02784993509331
-wall_s: 8.8427158170000002
+budget_used_s: 105.15692096509331
+wall_s: 15.125414157
 stop_reason: budget
 initial_unknown_m3: 0.00090541800000000006
 final_unknown_m3: 0.0004497660000000001

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1223
+candidates: 1255
 attempts: 9
-budget_used_s: 115.31581784229455
-wall_s: 10.6978931
+budget_used_s: 114.76664953172083
+wall_s: 15.478249569999999
 stop_reason: budget
 initial_unknown_m3: 0.00090479700000000004
-final_unknown_m3: 0.000219132
+final_unknown_m3: 0.00028946700000000007

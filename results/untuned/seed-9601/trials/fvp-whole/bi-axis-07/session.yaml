@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1486
-attempts: 9
-budget_used_s: 115.22102334280697
-wall_s: 13.285082286
+views: 8
+candidates: 1333
+attempts: 8
+budget_used_s: 106.40173921569675
+wall_s: 12.695870169000001
 stop_reason: budget
 initial_unknown_m3: 0.00090525600000000012
-final_unknown_m3: 0.00029165400000000002
+final_unknown_m3: 0.000262656

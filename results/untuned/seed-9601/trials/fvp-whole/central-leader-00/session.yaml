@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1317
-attempts: 9
-budget_used_s: 110.50334076243894
-wall_s: 14.637292126
+views: 8
+candidates: 1157
+attempts: 8
+budget_used_s: 109.17854207309915
+wall_s: 10.927078216
 stop_reason: budget
 initial_unknown_m3: 0.00090477000000000005
-final_unknown_m3: 0.00025031700000000001
+final_unknown_m3: 0.000185868

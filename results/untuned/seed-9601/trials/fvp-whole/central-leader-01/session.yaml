@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1399
-attempts: 9
-budget_used_s: 113.19365633563268
-wall_s: 14.242759581
+views: 8
+candidates: 1189
+attempts: 8
+budget_used_s: 111.69279324590389
+wall_s: 18.532858843
 stop_reason: budget
 initial_unknown_m3: 0.00090466199999999998
-final_unknown_m3: 0.00020517300000000004
+final_unknown_m3: 0.00016580700000000002

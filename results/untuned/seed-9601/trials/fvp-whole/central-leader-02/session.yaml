@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1256
+candidates: 1288
 attempts: 9
-budget_used_s: 119.83914793653098
-wall_s: 13.299238867
+budget_used_s: 118.15429030178906
+wall_s: 17.232497301999999
 stop_reason: budget
 initial_unknown_m3: 0.0009042840000000001
-final_unknown_m3: 0.00010702800000000001
+final_unknown_m3: 9.3096000000000004e-05

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1374
-attempts: 9
-budget_used_s: 113.58126710983001
-wall_s: 12.386399495999999
+views: 8
+candidates: 1262
+attempts: 8
+budget_used_s: 109.84163831108364
+wall_s: 20.076029865999999
 stop_reason: budget
 initial_unknown_m3: 0.00090471600000000007
-final_unknown_m3: 0.00040359600000000004
+final_unknown_m3: 0.00010781100000000002

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1263
 attempts: 9
-budget_used_s: 117.05330726901417
-wall_s: 14.97521148
+budget_used_s: 116.87884621701419
+wall_s: 17.378700125000002
 stop_reason: budget
 initial_unknown_m3: 0.00090431100000000009
 final_unknown_m3: 0.00016127099999999999

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1268
-attempts: 9
-budget_used_s: 117.19201155545768
-wall_s: 20.986206199000002
+candidates: 1262
+attempts: 10
+budget_used_s: 118.87807977144361
+wall_s: 28.190896957
 stop_reason: budget
 initial_unknown_m3: 0.00090406800000000006
-final_unknown_m3: 0.00025469100000000003
+final_unknown_m3: 0.00024038100000000001

@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1199
 attempts: 9
-budget_used_s: 115.69966773243307
-wall_s: 11.372911396999999
+budget_used_s: 115.62260903843307
+wall_s: 14.943108341
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
 final_unknown_m3: 0.00014974200000000002

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1430
-attempts: 9
-budget_used_s: 113.90994514867691
-wall_s: 14.283795737
+views: 8
+candidates: 1207
+attempts: 8
+budget_used_s: 110.79270045809687
+wall_s: 15.431199614000001
 stop_reason: budget
 initial_unknown_m3: 0.00090471600000000007
-final_unknown_m3: 0.00034290000000000004
+final_unknown_m3: 0.00026735400000000003

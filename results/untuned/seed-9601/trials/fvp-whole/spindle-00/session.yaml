@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1271
 attempts: 9
-budget_used_s: 113.78975963430878
-wall_s: 10.621659526
+budget_used_s: 113.84761793130878
+wall_s: 9.7092755820000001
 stop_reason: budget
 initial_unknown_m3: 0.00090436500000000007
 final_unknown_m3: 0.0004634280000000001

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1328
+candidates: 1304
 attempts: 9
-budget_used_s: 111.46641830214236
-wall_s: 17.046604938000002
+budget_used_s: 116.71601060171734
+wall_s: 14.211020976
 stop_reason: budget
 initial_unknown_m3: 0.00090447300000000004
-final_unknown_m3: 0.00036414900000000003
+final_unknown_m3: 0.00010362600000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1275
-attempts: 9
-budget_used_s: 119.88361432584433
-wall_s: 18.478631394000001
+views: 8
+candidates: 1107
+attempts: 8
+budget_used_s: 108.46436756129093
+wall_s: 16.652066742999999
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 6.8580000000000011e-05
+final_unknown_m3: 6.6717000000000005e-05

@@ -42,10 +42,10 @@ joint_limits:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
 views: 9
-candidates: 1279
+candidates: 1247
 attempts: 9
-budget_used_s: 112.5810230186343
-wall_s: 12.316407353000001
+budget_used_s: 117.0754845781918
+wall_s: 16.213185226
 stop_reason: budget
 initial_unknown_m3: 0.00090439200000000006
-final_unknown_m3: 0.00027288900000000001
+final_unknown_m3: 0.00012487500000000001

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1565
-attempts: 9
-budget_used_s: 116.32404308955265
-wall_s: 11.482277658999999
+views: 8
+candidates: 1336
+attempts: 8
+budget_used_s: 109.62704349402919
+wall_s: 16.804424292
 stop_reason: budget
 initial_unknown_m3: 0.00090501300000000008
-final_unknown_m3: 0.00025687800000000004
+final_unknown_m3: 0.00025760700000000003

@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1557
-attempts: 9
-budget_used_s: 112.25215472275042
-wall_s: 9.2987060350000004
+views: 8
+candidates: 1411
+attempts: 8
+budget_used_s: 108.75943142647381
+wall_s: 15.820832932
 stop_reason: budget
 initial_unknown_m3: 0.00090474299999999995
-final_unknown_m3: 0.00057617999999999992
+final_unknown_m3: 0.00052412400000000005

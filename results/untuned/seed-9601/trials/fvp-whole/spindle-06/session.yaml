@@ -44,8 +44,8 @@ joint_limits:
 views: 9
 candidates: 1247
 attempts: 9
-budget_used_s: 114.01458724385175
-wall_s: 10.466406103000001
+budget_used_s: 113.23212588578897
+wall_s: 13.001843882999999
 stop_reason: budget
 initial_unknown_m3: 0.00090501300000000008
-final_unknown_m3: 0.00023001300000000002
+final_unknown_m3: 0.00023946300000000001

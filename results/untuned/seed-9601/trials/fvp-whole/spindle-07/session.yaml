@@ -41,11 +41,11 @@ joint_limits:
     wrist_3_joint:
       max_velocity: 1.1000000000000001
       max_acceleration: 0.25
-views: 9
-candidates: 1284
-attempts: 9
-budget_used_s: 109.67569704133702
-wall_s: 12.361382708000001
+views: 8
+candidates: 1156
+attempts: 8
+budget_used_s: 112.0311298073849
+wall_s: 15.077831518
 stop_reason: budget
 initial_unknown_m3: 0.00090544500000000006
-final_unknown_m3: 0.00023670900000000001
+final_unknown_m3: 9.1908000000000002e-05

@@ -1,2 +1,2 @@
 budget_s: 60
-views: 5
+views: 4
