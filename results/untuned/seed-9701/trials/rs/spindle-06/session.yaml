@@ -1,0 +1,51 @@
+planner: rs
+seed: 3399554502295519356
+budget_s: 120
+compute_time: measured
+capture_latency_s: 10.5
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.096859333333333353
+    y: -1.3678743333333334
+    z: 0.91761433333333342
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+joint_limits:
+  file: data/robots/joint_limits.yaml
+  timed_at:
+    slider_joint:
+      max_velocity: 0.14999999999999999
+      max_acceleration: 0.5
+    shoulder_pan_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    shoulder_lift_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    elbow_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_1_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_2_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_3_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+views: 8
+candidates: 128
+attempts: 8
+budget_used_s: 119.50817131036845
+wall_s: 7.6413901600000003
+stop_reason: budget
+initial_unknown_m3: 0.00090406800000000006
+final_unknown_m3: 9.6578999999999998e-05

@@ -1,0 +1,51 @@
+planner: rvp-hr
+seed: 82783659795663018
+budget_s: 120
+compute_time: measured
+capture_latency_s: 10.5
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.15432533333333331
+    y: -1.1578963333333334
+    z: 0.8038829999999999
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+joint_limits:
+  file: data/robots/joint_limits.yaml
+  timed_at:
+    slider_joint:
+      max_velocity: 0.14999999999999999
+      max_acceleration: 0.5
+    shoulder_pan_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    shoulder_lift_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    elbow_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_1_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_2_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_3_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+views: 7
+candidates: 895
+attempts: 7
+budget_used_s: 108.34898950587477
+wall_s: 24.933709042
+stop_reason: budget
+initial_unknown_m3: 0.0008625690000000001
+final_unknown_m3: 0.00018103500000000004

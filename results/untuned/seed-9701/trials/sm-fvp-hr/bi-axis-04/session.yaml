@@ -1,0 +1,51 @@
+planner: sm-fvp-hr
+seed: 3873292238542600292
+budget_s: 120
+compute_time: measured
+capture_latency_s: 10.5
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.197573
+    y: -1.1309670000000001
+    z: 1.4069830000000001
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+joint_limits:
+  file: data/robots/joint_limits.yaml
+  timed_at:
+    slider_joint:
+      max_velocity: 0.14999999999999999
+      max_acceleration: 0.5
+    shoulder_pan_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    shoulder_lift_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    elbow_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_1_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_2_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_3_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+views: 8
+candidates: 1022
+attempts: 8
+budget_used_s: 110.95348594043712
+wall_s: 20.898123615999999
+stop_reason: budget
+initial_unknown_m3: 0.00090547200000000016
+final_unknown_m3: 0.00050066100000000001
