@@ -1,0 +1,2 @@
+budget_s: 60
+views: 4

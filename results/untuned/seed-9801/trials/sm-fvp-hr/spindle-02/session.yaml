@@ -1,0 +1,51 @@
+planner: sm-fvp-hr
+seed: 271793860164694287
+budget_s: 120
+compute_time: measured
+capture_latency_s: 10.5
+cloud_stride: 6
+disparity_margin: 0.01
+image_width: 1440
+image_height: 1080
+robot_base:
+  translation:
+    x: 0.11029600000000001
+    y: -1.3846974999999999
+    z: 0.99475575000000005
+  quaternion:
+    w: 1
+    x: -0
+    y: 0
+    z: -0
+joint_limits:
+  file: data/robots/joint_limits.yaml
+  timed_at:
+    slider_joint:
+      max_velocity: 0.14999999999999999
+      max_acceleration: 0.5
+    shoulder_pan_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    shoulder_lift_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    elbow_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_1_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_2_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+    wrist_3_joint:
+      max_velocity: 1.1000000000000001
+      max_acceleration: 0.25
+views: 8
+candidates: 1024
+attempts: 8
+budget_used_s: 109.70389334048981
+wall_s: 26.073439482000001
+stop_reason: budget
+initial_unknown_m3: 0.00090509400000000006
+final_unknown_m3: 0.00021230100000000003
