@@ -173,10 +173,14 @@ void SessionState::trackFruitlets(const CameraFrame& frame) {
   const std::vector<TrackedDetection> detections =
       tracker.addFrame(frame.disparity, frame.mask, frame.pose, config.camera, result.attention);
   const WholeViewConfig& whole = config.planner.whole_view;
-  // What the map, this frame's scan included, predicts each track shows.
+  // What the map, this frame's scan included, predicts each track shows;
+  // computed once a track, on first use.
+  std::vector<double> promised(tracker.tracks().size(), -1.0);
   auto predicted = [&](std::size_t i) {
-    return visibleFraction(*map, config.camera, frame.pose, tracker.tracks()[i].sphere,
-                           whole.visibility);
+    if (promised[i] < 0)
+      promised[i] = visibleFraction(*map, config.camera, frame.pose, tracker.tracks()[i].sphere,
+                                    whole.visibility);
+    return promised[i];
   };
   std::vector<double> seen(tracker.tracks().size(), 0.0);
   std::vector<bool> born(tracker.tracks().size(), false);  // started by this frame
